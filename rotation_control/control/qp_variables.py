@@ -1,8 +1,12 @@
-"""Layout of the QP's decision vector x = (a, tau, lambda, gamma) of Section V.
+"""Layout of the QP's decision vector of Section V: x = (a, tau, gamma, lambda).
 
-a: generalized accelerations (nv); tau: joint torques (na = nv - 6); lambda: contact forces, 3 per
-contact point in that point's contact frame (tangent 1, tangent 2, normal); gamma: the scalar pose
-blend of Eq. 7.
+a: generalized accelerations (nv); tau: joint torques (na = nv - 6); gamma: the scalar pose blend of
+Eq. 7; lambda: contact forces, 3 per contact point in that point's contact frame (tangent 1,
+tangent 2, normal). The paper lists x = (a, tau, lambda, gamma); we put gamma before lambda so the
+part of x that does not depend on the contacts, (a, tau, gamma), is a prefix of the same size in
+both supervisor passes: its objective block is built once per tick and shared (see
+:func:`rotation_control.control.wbc_problem.build_problem`). Only the order differs; the QP is the
+same.
 """
 from dataclasses import dataclass
 
@@ -18,7 +22,12 @@ class QpVariables:
     @property
     def n(self):
         """Size of x."""
-        return self.nv + self.na + 3 * self.npoints + 1
+        return self.nv + self.na + 1 + 3 * self.npoints
+
+    @property
+    def n_fixed(self):
+        """Size of the contact-independent prefix (a, tau, gamma)."""
+        return self.nv + self.na + 1
 
     @property
     def a(self):
@@ -29,9 +38,9 @@ class QpVariables:
         return slice(self.nv, self.nv + self.na)
 
     @property
-    def lam(self):
-        return slice(self.nv + self.na, self.nv + self.na + 3 * self.npoints)
+    def gamma(self):
+        return self.nv + self.na
 
     @property
-    def gamma(self):
-        return self.n - 1
+    def lam(self):
+        return slice(self.n_fixed, self.n)

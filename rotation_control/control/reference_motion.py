@@ -54,8 +54,10 @@ class ReferenceMotion:
     def pose(self, t):
         """r(t): joint angles [rad], shape (na,)."""
         t = self._wrap_time(t)
-        return np.array([np.interp(t, self.times, self.poses[:, j])
-                         for j in range(self.poses.shape[1])])
+        i = int(np.clip(np.searchsorted(self.times, t, side='right') - 1, 0, len(self.times) - 2))
+        t0, t1 = self.times[i], self.times[i + 1]
+        s = min(max((t - t0) / (t1 - t0), 0.0), 1.0)
+        return self.poses[i] + s * (self.poses[i + 1] - self.poses[i])
 
     def time_at_phase(self, phase):
         """t_r at which the reference excursion equals `phase` [rad] (mod the cycle if periodic)."""

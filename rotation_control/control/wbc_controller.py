@@ -18,7 +18,9 @@ from rotation_control.control.objectives.blend_tracker import BlendObjective
 from rotation_control.control.objectives.momentum import (AngularMomentumObjective,
                                                           LinearMomentumObjective)
 from rotation_control.control.objectives.pose_tracker import PoseObjective
-from rotation_control.control.objectives.zero_work import RegularizationObjective, ZeroWorkObjective
+from rotation_control.control.objectives.zero_work import (ForceRegularizationObjective,
+                                                           RegularizationObjective,
+                                                           ZeroWorkObjective)
 from rotation_control.control.qp_solver import ProxQpSolver
 from rotation_control.control.wbc_problem import ControlContext, build_problem
 from rotation_control.errors import unknown_choice
@@ -81,6 +83,7 @@ class WholeBodyController:
             BlendObjective(**cfg['blend']),
             ZeroWorkObjective(**cfg['zero_work']),
             RegularizationObjective(),
+            ForceRegularizationObjective(),
         ]
         self.supervisor = ContactSupervisor(robot, **cfg['supervisor'])
         self.contact_points = ContactPointFinder(robot)

@@ -8,6 +8,7 @@
 In ProxSuite's form: min 1/2 x^T H x + g^T x, A x = b, l <= C x <= u, lb <= x <= ub.
 """
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -37,6 +38,7 @@ class ControlContext:
     joint_limit_margin: float = 0.02   # rad kept clear of each position limit
     joint_limit_horizon: float = None  # s over which the new joint rate may approach a limit (dt)
     relax_joint_limits: bool = False   # drop the joint-limit bounds (the retry of an infeasible QP)
+    fixed: object = None     # FixedBlock: the contact-independent QP part, shared by both passes
 
     def with_points(self, points):
         """The same tick with another set of contact points."""
@@ -104,37 +106,87 @@ def joint_acceleration_bounds(ctx, margin=None, horizon=None):
     return a_lo, np.maximum(a_hi, a_lo)
 
 
-def build_problem(ctx, objectives):
-    """Assemble the QP for context `ctx` and a list of objectives (see control/objectives)."""
+@dataclass
+class FixedBlock:
+    """The part of a tick's QP that does not depend on the contact points, over (a, tau, gamma).
+
+    Built once per tick and shared by both supervisor passes (and the relaxed retry): the
+    objective block of the contact-free objectives and the M, S rows of Eq. 2.
+    """
+
+    objectives: list
+    H: np.ndarray      # (n_fixed, n_fixed)
+    g: np.ndarray      # (n_fixed,)
+    A: np.ndarray      # (nv, n_fixed): [M, -S^T, 0]
+    terms: list
+
+
+def _accumulate(H, g, terms, out):
+    """Add 1/2 ||A x[cols] - b||^2_W of each term to (H, g); append the terms to `out`."""
+    for t in terms:
+        out.append(t)
+        if t.A is None:
+            idx = np.arange(H.shape[0])[t.cols]
+            H[idx, idx] += t.w
+            g[t.cols] -= t.w * t.b
+        else:
+            WA = t.A * t.w[:, None]
+            block, cols = t.index()
+            H[block] += t.A.T @ WA
+            g[cols] -= WA.T @ t.b
+
+
+def fixed_block(ctx, objectives):
+    """The :class:`FixedBlock` of `ctx` for `objectives` (those with ``uses_points`` False)."""
     vs = ctx.vars
-    n, robot = vs.n, ctx.robot
-    H = np.zeros((n, n))
-    g = np.zeros(n)
-    terms = []
+    n0 = vs.n_fixed
+    H, g, terms = np.zeros((n0, n0)), np.zeros(n0), []
     for objective in objectives:
-        for t in objective.terms(ctx):
-            terms.append(t)
-            if t.A is None:
-                H[np.diag_indices(n)] += t.w
-                g -= t.w * t.b
-            else:
-                WA = t.A * t.w[:, None]
-                block, cols = t.index()
-                H[block] += t.A.T @ WA
-                g[cols] -= WA.T @ t.b
-    # Eq. 2: M a - S^T tau - J^T lambda = -h
-    A = np.zeros((vs.nv, n))
+        if not getattr(objective, 'uses_points', True):
+            _accumulate(H, g, objective.terms(ctx), terms)
+    A = np.zeros((vs.nv, n0))
     A[:, vs.a] = ctx.M
     A[6:, vs.tau] = -np.eye(vs.na)
-    J = ctx.points.stacked_jacobian()
+    return FixedBlock(objectives, H, g, A, terms)
+
+
+@lru_cache(maxsize=64)
+def _friction_rows(npoints, mu):
+    """The friction pyramid rows over lambda, (4P, 3P): (+-1 on a tangent, -mu on the normal)."""
+    pattern = np.array([[1, 0, -mu], [-1, 0, -mu], [0, 1, -mu], [0, -1, -mu]])
+    rows = np.kron(np.eye(npoints), pattern)
+    rows.flags.writeable = False
+    return rows
+
+
+def build_problem(ctx, objectives):
+    """Assemble the QP for context `ctx` and a list of objectives (see control/objectives).
+
+    The contact-independent block comes from ``ctx.fixed`` when it was built for the same
+    objectives (the second pass of a tick), and is built and kept there otherwise.
+    """
+    vs = ctx.vars
+    n, n0, robot = vs.n, vs.n_fixed, ctx.robot
+    fixed = ctx.fixed
+    if fixed is None or fixed.objectives is not objectives:
+        fixed = ctx.fixed = fixed_block(ctx, objectives)
+    H = np.zeros((n, n))
+    g = np.zeros(n)
+    H[:n0, :n0] = fixed.H
+    g[:n0] = fixed.g
+    terms = list(fixed.terms)
+    for objective in objectives:
+        if getattr(objective, 'uses_points', True):
+            _accumulate(H, g, objective.terms(ctx), terms)
+    # Eq. 2: M a - S^T tau - J^T lambda = -h
+    A = np.zeros((vs.nv, n))
+    A[:, :n0] = fixed.A
     if vs.npoints:
-        A[:, vs.lam] = -J.T
+        A[:, vs.lam] = -ctx.points.stacked_jacobian().T
     b = -ctx.h
     # friction pyramid: rows (+-1 on a tangent, -mu on the normal) <= 0
-    mu = robot.friction
     C = np.zeros((FRICTION_ROWS * vs.npoints, n))
-    pattern = np.array([[1, 0, -mu], [-1, 0, -mu], [0, 1, -mu], [0, -1, -mu]])
-    C[:, vs.lam] = np.kron(np.eye(vs.npoints), pattern)
+    C[:, vs.lam] = _friction_rows(vs.npoints, robot.friction)
     l = np.full(C.shape[0], -np.inf)
     u = np.zeros(C.shape[0])
     lb = np.full(n, -np.inf)

@@ -2,6 +2,9 @@
 
 A term stands for 1/2 ||A x[cols] - b||^2_W with W = diag(w): A holds only the columns of x the term
 touches (see :mod:`rotation_control.control.qp_variables`), which keeps assembly cheap.
+
+An objective whose terms read the contact points sets ``uses_points = True``; the others are built
+once per tick and shared by both supervisor passes.
 """
 from dataclasses import dataclass
 
@@ -14,7 +17,7 @@ class Term:
 
     ``cols`` is a slice or an index array of the decision vector.
 
-    ``A is None`` stands for the identity on every variable (a diagonal term; ``cols`` unused).
+    ``A is None`` stands for the identity on ``cols`` (a slice): a diagonal term, w per column.
     """
 
     name: str
@@ -25,10 +28,9 @@ class Term:
 
     def dense(self, n):
         """A as a full (r, n) matrix over the whole decision vector."""
-        if self.A is None:
-            return np.eye(n)
-        out = np.zeros((self.A.shape[0], n))
-        out[:, self.cols] = self.A
+        A = np.eye(self.b.size) if self.A is None else self.A
+        out = np.zeros((A.shape[0], n))
+        out[:, self.cols] = A
         return out
 
     def index(self):

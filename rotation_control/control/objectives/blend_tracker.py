@@ -7,22 +7,24 @@ blend. Rows: (tau_a - tau_b) gamma - tau = -tau_b. Gains per joint as in the pos
 import numpy as np
 
 from rotation_control.control.objectives import term
-from rotation_control.control.objectives.pose_tracker import joint_gains, pose_torque
+from rotation_control.control.objectives.pose_tracker import JointGains, pose_torque
 
 
 class BlendObjective:
     """Eq. 7 between the two poses of ``targets.blend``."""
 
     name = 'blend'
+    uses_points = False
 
     def __init__(self, kp, kd, weight=1.0):
         self.kp, self.kd, self.weight = kp, kd, weight
+        self.gains = JointGains(kp, kd)
 
     def terms(self, ctx):
         if ctx.targets.blend is None:
             return []
         ra, rb = ctx.targets.blend
-        kp, kd = joint_gains(ctx.robot, self.kp), joint_gains(ctx.robot, self.kd)
+        kp, kd = self.gains.of(ctx.robot)
         tau_a = pose_torque(ctx, ra, None, kp, kd)
         tau_b = pose_torque(ctx, rb, None, kp, kd)
         A = np.hstack([-np.eye(ctx.vars.na), (tau_a - tau_b)[:, None]])

@@ -20,6 +20,7 @@ class _MomentumObjective:
     """
 
     rows = slice(0, 3)
+    uses_points = False
 
     def __init__(self, kp, kd, weight=1.0):
         self.kp, self.kd, self.weight = np.asarray(kp, float), np.asarray(kd, float), weight

@@ -31,19 +31,36 @@ def pose_torque(ctx, pose, pose_velocity, kp, kd):
     return ctx.joint_inertia * (kp * (pose - theta) + kd * (velocity - theta_dot))
 
 
+class JointGains:
+    """kp, kd per joint for one robot, resolved once (see :func:`joint_gains`)."""
+
+    def __init__(self, kp, kd):
+        self.kp, self.kd = kp, kd
+        self._robot, self._gains = None, None
+
+    def of(self, robot):
+        """(kp, kd), shape (na,) each, for `robot`."""
+        if robot is not self._robot:
+            self._gains = joint_gains(robot, self.kp), joint_gains(robot, self.kd)
+            self._robot = robot
+        return self._gains
+
+
 class PoseObjective:
     """Eq. 5 on the behavior's single reference pose."""
 
     name = 'pose'
+    uses_points = False
 
     def __init__(self, kp, kd, weight=1.0):
         self.kp, self.kd, self.weight = kp, kd, weight
+        self.gains = JointGains(kp, kd)
 
     def terms(self, ctx):
         t = ctx.targets
         if t.pose is None:
             return []
-        kp, kd = joint_gains(ctx.robot, self.kp), joint_gains(ctx.robot, self.kd)
+        kp, kd = self.gains.of(ctx.robot)
         return [term(self.name, np.eye(ctx.vars.na),
                      pose_torque(ctx, t.pose, t.pose_velocity, kp, kd), self.weight,
                      ctx.vars.tau)]

@@ -12,6 +12,7 @@ class ZeroWorkObjective:
     """||J (v + h a)||^2 with weight `weight` (the paper's Wv = 1000)."""
 
     name = 'zero_work'
+    uses_points = True
 
     def __init__(self, weight=1000.0):
         self.weight = weight
@@ -24,15 +25,31 @@ class ZeroWorkObjective:
 
 
 class RegularizationObjective:
-    """Small weights on a, tau and lambda so the QP is strictly convex."""
+    """Small weights on a, tau and gamma so the QP is strictly convex."""
 
     name = 'regularization'
+    uses_points = False
 
-    def __init__(self, weight_a=1e-6, weight_tau=1e-4, weight_lambda=1e-6):
-        self.weights = (weight_a, weight_tau, weight_lambda)
+    def __init__(self, weight_a=1e-6, weight_tau=1e-4, weight_gamma=1e-8):
+        self.weights = (weight_a, weight_tau, weight_gamma)
 
     def terms(self, ctx):
-        w = np.zeros(ctx.vars.n)
-        w[ctx.vars.a], w[ctx.vars.tau], w[ctx.vars.lam] = self.weights
-        w[ctx.vars.gamma] = 1e-8
-        return [term(self.name, None, np.zeros(ctx.vars.n), w)]
+        vs = ctx.vars
+        w = np.empty(vs.n_fixed)
+        w[vs.a], w[vs.tau], w[vs.gamma] = self.weights
+        return [term(self.name, None, np.zeros(vs.n_fixed), w, slice(0, vs.n_fixed))]
+
+
+class ForceRegularizationObjective:
+    """A small weight on the contact forces lambda (strict convexity in every pass)."""
+
+    name = 'regularization_lambda'
+    uses_points = True
+
+    def __init__(self, weight=1e-6):
+        self.weight = weight
+
+    def terms(self, ctx):
+        if ctx.points.count == 0:
+            return []
+        return [term(self.name, None, np.zeros(3 * ctx.points.count), self.weight, ctx.vars.lam)]
