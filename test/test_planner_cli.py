@@ -46,7 +46,7 @@ def test_planner_benchmark_times_both_solvers():
 
 def test_config_fallback_body_matches_the_humanoid(robot):
     """The planner config's fallback numbers are the humanoid's (keep them in step)."""
-    from rotation_control.cli.plan import body_from_robot
+    from rotation_control.planner.robot_body import body_from_robot
     from rotation_control.planner.flight_spec import FlightSpec
     measured = body_from_robot(robot, robot.pose_names)
     fallback = FlightSpec.load('back_flip').fallback_body()
