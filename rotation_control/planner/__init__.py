@@ -1,5 +1,7 @@
 """Flight planner (Section VII, Appendices B-C): centroidal model, trajectory optimization.
 
-Pure core: no ROS, no robot model. Inputs are plain numbers (mass [kg], inertia [kg m^2], contact
-points [m]); :mod:`rotation_control.cli.plan` is the only place that reads the robot.
+Pure core: no ROS. Inputs are plain numbers (mass [kg], inertia [kg m^2], contact points [m]);
+:mod:`rotation_control.planner.robot_body` is the only module that reads the robot model, for
+``rotation-control plan`` and the ``flight_planner`` node, and
+:mod:`rotation_control.planner.timeline` samples a plan at any time for the node.
 """
