@@ -29,7 +29,7 @@ CORE = [
 ROS_WHEELS = [
     'ros-rclpy', 'ros-rmw-fastrtps-cpp', 'ros-std-msgs', 'ros-builtin-interfaces',
     'ros-sensor-msgs', 'ros-geometry-msgs', 'ros-nav-msgs', 'ros-diagnostic-msgs',
-    'ros-rosgraph-msgs', 'ros-lifecycle-msgs',
+    'ros-rosgraph-msgs', 'ros-lifecycle-msgs', 'ros-std-srvs',
 ]
 TEST = ['pytest>=7']
 
@@ -64,6 +64,7 @@ setup(
             'contact_supervisor = rotation_control.nodes.contact_supervisor:main',
             'wbc_controller = rotation_control.nodes.wbc_controller:main',
             'behavior_manager = rotation_control.nodes.behavior_manager:main',
+            'flight_planner = rotation_control.nodes.flight_planner:main',
             'rotation_control_nodes = rotation_control.nodes.composed:main',
         ],
     },

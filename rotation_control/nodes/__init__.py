@@ -12,4 +12,5 @@ EXECUTABLES = {
     'contact_supervisor': 'rotation_control.nodes.contact_supervisor',
     'wbc_controller': 'rotation_control.nodes.wbc_controller',
     'behavior_manager': 'rotation_control.nodes.behavior_manager',
+    'flight_planner': 'rotation_control.nodes.flight_planner',
 }

@@ -3,8 +3,8 @@
 Publishes, latched (transient local): ``/behavior/phase`` (std_msgs/String, JSON
 ``{"behavior", "phase", "targets"}`` with the behavior's fixed index targets) and
 ``/behavior/reference_pose`` (sensor_msgs/JointState, the reference joint angles [rad]).
-The flight planner of the flight-planner issue will publish its momentum and end-effector
-targets beside these; until then the phase is the behavior's single phase.
+A flight behavior's momentum and end-effector targets come from the ``flight_planner`` node
+(``/flight_plan/*``); for the behaviors here the phase is the behavior's single phase.
 """
 import json
 import sys

@@ -11,11 +11,13 @@ import json
 import numpy as np
 import pinocchio as pin
 from builtin_interfaces.msg import Time
-from geometry_msgs.msg import PointStamped, QuaternionStamped, Vector3Stamped
-from nav_msgs.msg import Odometry
+from geometry_msgs.msg import (PointStamped, Pose, PoseArray, PoseStamped, QuaternionStamped,
+                               Vector3Stamped)
+from nav_msgs.msg import Odometry, Path
 from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import String
 
+from rotation_control.planner import so3
 from rotation_control.sim.backend import SimState
 
 NS = 1_000_000_000
@@ -197,6 +199,57 @@ def matrix_to_quat(rotation):
     import pinocchio as pin
     q = pin.Quaternion(np.asarray(rotation, dtype=float))
     return np.array([q.x, q.y, q.z, q.w])
+
+
+def _set_pose(pose, position, rotation):
+    """Fill a geometry_msgs/Pose from a position [m] and a rotation matrix."""
+    p, o = pose.position, pose.orientation
+    p.x, p.y, p.z = (float(x) for x in position)
+    o.x, o.y, o.z, o.w = (float(x) for x in matrix_to_quat(rotation))
+
+
+def centroidal_target(ns, sample, frame_id='odom'):
+    """nav_msgs/Odometry of a flight-plan sample (:class:`~rotation_control.planner.timeline.
+    PlanSample`): pose = CM [m] and R_phi, twist = CM velocity [m/s] and omega [rad/s].
+
+    Both header.frame_id and child_frame_id are `frame_id`: Odometry's twist is expressed in
+    child_frame_id, and the plan's velocities are world-frame.
+    """
+    msg = Odometry()
+    msg.header.stamp = stamp(ns)
+    msg.header.frame_id = msg.child_frame_id = frame_id
+    _set_pose(msg.pose.pose, sample.com, sample.excursion_rotation)
+    lin, ang = msg.twist.twist.linear, msg.twist.twist.angular
+    lin.x, lin.y, lin.z = (float(x) for x in sample.com_velocity)
+    ang.x, ang.y, ang.z = (float(x) for x in sample.angular_velocity)
+    return msg
+
+
+def path(stamps_ns, samples, frame_id='odom'):
+    """nav_msgs/Path of plan samples: CM [m] and R_phi, each pose stamped; header at the first."""
+    msg = Path()
+    msg.header.stamp = stamp(stamps_ns[0])
+    msg.header.frame_id = frame_id
+    for ns, sample in zip(stamps_ns, samples):
+        pose = PoseStamped()
+        pose.header.stamp = stamp(ns)
+        pose.header.frame_id = frame_id
+        _set_pose(pose.pose, sample.com, sample.excursion_rotation)
+        msg.poses.append(pose)
+    return msg
+
+
+def pose_array(ns, poses, frame_id='odom'):
+    """geometry_msgs/PoseArray of poses (p [m], rotation vector [rad]), each shape (6,)."""
+    msg = PoseArray()
+    msg.header.stamp = stamp(ns)
+    msg.header.frame_id = frame_id
+    for z in poses:
+        z = np.asarray(z, dtype=float)
+        pose = Pose()
+        _set_pose(pose, z[:3], so3.exp(z[3:]))
+        msg.poses.append(pose)
+    return msg
 
 
 def tf_message(ns, q_base, frame_id='odom', child_frame_id='base_link'):
