@@ -62,6 +62,30 @@ def test_arguments_substitute_with_yaml_types_and_conditions():
     assert set(composed['control'].params_document()) == set(composed['control'].nodes)
 
 
+def test_flight_planner_is_started_only_when_asked():
+    """sim_roll runs the flight planner with flight_planner:=true, on sim time, at the control
+    rate; by default it is not started."""
+    graph = Graph.load('sim_roll')
+    assert 'flight_planner' not in {s.name for s in graph.resolve()}
+    specs = {s.name: s for s in graph.resolve({'flight_planner': 'true', 'control_rate': '120'})}
+    params = specs['flight_planner'].parameters['flight_planner']
+    assert specs['flight_planner'].executable == 'flight_planner'
+    assert params == {'use_sim_time': True, 'robot': 'humanoid.yaml', 'behavior': 'back_flip',
+                      'planner_config': 'flight_planner.yaml', 'solver': '', 'rate': 120.0}
+
+
+def test_every_executable_is_a_console_script():
+    """setup.py installs each node executable (ros2 run / ros2 launch find them in lib/)."""
+    tree = ast.parse((ROOT / 'setup.py').read_text())
+    scripts = next(n for n in ast.walk(tree) if isinstance(n, ast.Dict)
+                   and any(isinstance(k, ast.Constant) and k.value == 'console_scripts'
+                           for k in n.keys))
+    entries = ast.literal_eval(scripts.values[0])
+    declared = dict(e.replace(' ', '').split('=') for e in entries)
+    for name, module in EXECUTABLES.items():
+        assert declared.get(name) == f'{module}:main'
+
+
 def test_unknown_argument_lists_the_valid_ones():
     """A misspelt argument is an error naming the arguments there are."""
     with pytest.raises(ConfigError, match='behavior'):
@@ -99,10 +123,12 @@ def _fake_launch_api(monkeypatch):
         monkeypatch.setitem(sys.modules, mod.__name__, mod)
 
 
-@pytest.mark.parametrize('name', GRAPHS)
-def test_launch_description_starts_what_the_launcher_starts(name, monkeypatch):
+@pytest.mark.parametrize('name, overrides', [(g, {}) for g in GRAPHS]
+                         + [('sim_roll', {'flight_planner': 'true'})])
+def test_launch_description_starts_what_the_launcher_starts(name, overrides, monkeypatch):
     """The ros2 launch builder declares every argument and makes one Node per process with
-    the same parameters the `rotation-control launch` command writes."""
+    the same parameters the `rotation-control launch` command writes (also with an argument
+    given, as launch passes it: a string)."""
     _fake_launch_api(monkeypatch)
     from rotation_control.launch_graph import launch_description
     graph = Graph.load(name)
@@ -111,11 +137,13 @@ def test_launch_description_starts_what_the_launcher_starts(name, monkeypatch):
     declared = [e.args[0] for e in entities if type(e).__name__ == 'DeclareLaunchArgument']
     assert declared == list(graph.arguments)
     opaque = entities[-1]
-    context = types.SimpleNamespace(launch_configurations={
-        k: str(v.get('default')).lower() if isinstance(v.get('default'), bool)
-        else str(v.get('default')) for k, v in graph.arguments.items()})
+    configurations = {k: str(v.get('default')).lower() if isinstance(v.get('default'), bool)
+                      else str(v.get('default')) for k, v in graph.arguments.items()}
+    context = types.SimpleNamespace(launch_configurations={**configurations, **overrides})
     nodes = opaque.kwargs['function'](context)
-    expected = [s for s in graph.resolve() if s.package == 'rotation_control']
+    expected = [s for s in graph.resolve(overrides) if s.package == 'rotation_control']
+    if overrides:
+        assert 'flight_planner' in [n.kwargs['executable'] for n in nodes]
     assert [n.kwargs['executable'] for n in nodes] == [s.executable for s in expected]
     for node, spec in zip(nodes, expected):
         with open(node.kwargs['parameters'][0]) as f:

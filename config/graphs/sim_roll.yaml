@@ -3,6 +3,7 @@
 description: >-
   Simulated robot (hardware_interface owns /clock, lockstep), state estimator, contact
   supervisor, whole-body controller and behavior manager; every node on use_sim_time.
+  flight_planner:=true adds the flight planner (its targets are published, not yet followed).
 
 arguments:
   sim: {default: mujoco, description: 'simulator: mujoco | lcp'}
@@ -15,6 +16,8 @@ arguments:
   composed: {default: false, description: 'estimator, supervisor, controller in one process'}
   stats_path: {default: '', description: 'hardware tick statistics (JSON) written at exit'}
   realtime_priority: {default: 0, description: 'free-running loop SCHED_FIFO priority (0: off)'}
+  flight_planner: {default: false, description: 'also run the flight planner (targets only)'}
+  flight_behavior: {default: back_flip, description: 'flight planner config entry'}
 
 nodes:                       # parameters of each node, wherever it runs
   hardware_interface:
@@ -50,6 +53,13 @@ nodes:                       # parameters of each node, wherever it runs
     use_sim_time: true
     robot: ${robot}
     behavior: ${behavior}
+  flight_planner:
+    use_sim_time: true
+    robot: ${robot}
+    behavior: ${flight_behavior}
+    planner_config: flight_planner.yaml
+    solver: ''               # '' = the config's
+    rate: ${control_rate}    # Hz, targets along the timeline
   robot_state_publisher:
     use_sim_time: true
     robot_description: {file: urdf/humanoid.urdf}
@@ -63,5 +73,6 @@ processes:
   - {name: control, executable: rotation_control_nodes, if: composed,
      nodes: [state_estimator, contact_supervisor, wbc_controller]}
   - {name: behavior_manager, executable: behavior_manager}
+  - {name: flight_planner, executable: flight_planner, if: flight_planner}
   - {name: robot_state_publisher, package: robot_state_publisher,
      executable: robot_state_publisher, optional: true}   # link transforms on /tf (ROS 2 install)
