@@ -17,8 +17,12 @@ forward_roll:         # Sections V-VIII-A: AV and CM velocity set once; style fr
   selection: phase            # phase (locked to the excursion) or time (playback)
   controller:
     linear_momentum: {kp: [0.0, 20.0, 0.0], kd: [12.0, 5.0, 0.0], weight: 1.0}
-    angular_momentum: {kp: [40.0, 0.0, 40.0], kd: [10.0, 8.0, 10.0],
-                       weight: 1.0}
+    # The out-of-plane axes (x: roll, z: yaw) get a stiff excursion spring and a heavy weight: the
+    # blend torques dwarf a unit-weight momentum term, and a sideways tip (from a foot landing
+    # first, or one current count of asymmetry) grows through every cycle if it is not pulled
+    # back. The roll axis keeps the paper's unit weight and no spring.
+    angular_momentum: {kp: [100.0, 0.0, 100.0], kd: [20.0, 8.0, 20.0],
+                       weight: [30.0, 1.0, 30.0]}
     # Blend gains per joint (Eq. 6 scales them by the joint's diagonal inertia, which on these
     # light, armature-dominated joints leaves the paper's single gain far too soft): the arms act as
     # struts that carry the whole body on the hands past inverted -- the only thing keeping the

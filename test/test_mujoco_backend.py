@@ -68,10 +68,12 @@ def test_control_period_and_physics_timestep(robot):
 
 
 def test_torques_are_clipped_to_the_urdf_efforts(robot, backend):
-    """A command beyond the effort limits is applied at the limit."""
+    """A command beyond the effort limits is applied at the limit (the last whole current count)."""
     backend.reset(robot.standing_configuration('stand', clearance=0.2))
     backend.step(10 * robot.effort_limit)
-    np.testing.assert_allclose(backend.applied_torque(), robot.effort_limit)
+    applied = backend.applied_torque()
+    assert np.all(applied <= robot.effort_limit)
+    assert np.all(applied > robot.effort_limit - robot.torque_resolution - 1e-12)
 
 
 def test_hold_rests_on_the_feet_with_weight_on_the_ground(robot):

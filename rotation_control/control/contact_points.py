@@ -39,7 +39,8 @@ class ContactPoints:
 
     def subset(self, geometries):
         """The points belonging to the given geometry indices."""
-        keep = np.isin(self.geometry, list(geometries))
+        wanted = np.asarray(list(geometries), dtype=int)
+        keep = (self.geometry[:, None] == wanted[None, :]).any(axis=1)
         return ContactPoints(self.geometry[keep], self.positions[keep], self.frames[keep],
                              self.jacobians[keep])
 
@@ -63,6 +64,9 @@ class ContactPointFinder:
         self.owner = np.array(owner)               # (C,) geometry index of each corner
         self.drop = np.array(drop)                 # (C,) sphere radius below the centre
         self.joint_of = np.array([c.joint_id for c in robot.contacts])
+        # joints carrying geometry, and each corner's row among them
+        self.joints, corner_joint = np.unique(self.joint_of[self.owner], return_inverse=True)
+        self.corner_joint = corner_joint.ravel()
 
     def find(self, data, candidates, margin=0.005):
         """Points of `candidates` (geometry indices) within `margin` [m] of the ground z = 0.
@@ -70,28 +74,29 @@ class ContactPointFinder:
         Needs joint placements and Jacobians in `data` (e.g. after ``pin.computeAllTerms``).
         """
         robot = self.robot
-        joints = self.joint_of[self.owner]
-        T = np.array([m.homogeneous for m in data.oMi])[joints]  # (C, 4, 4) world_from_joint
-        o = T[:, :3, 3]
-        world = np.einsum('cij,cj->ci', T[:, :3, :3], self.corners) + o
+        placements = [data.oMi[int(j)] for j in self.joints]
+        R = np.array([m.rotation for m in placements])[self.corner_joint]      # (C, 3, 3)
+        o = np.array([m.translation for m in placements])[self.corner_joint]   # (C, 3)
+        world = (R @ self.corners[:, :, None])[:, :, 0] + o
         world[:, 2] -= self.drop
         allowed = np.zeros(len(robot.contacts), dtype=bool)
         allowed[list(candidates)] = True
         near = np.flatnonzero((world[:, 2] < margin) & allowed[self.owner])
+        joints = self.joints[self.corner_joint[near]]
         cache = {}
-        for j in joints[near]:
+        for j in joints:
             if j not in cache:
                 cache[j] = pin.getJointJacobian(robot.model, data, int(j),
                                                 pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        J = np.array([cache[j] for j in joints[near]]).reshape(near.size, 6, robot.nv)
-        # v_p = v_o + w x (p - o) = v_o - [p - o]x w
-        r = world[near] - o[near]
-        skew = np.zeros((near.size, 3, 3))
-        skew[:, 0, 1], skew[:, 0, 2], skew[:, 1, 2] = -r[:, 2], r[:, 1], -r[:, 0]
-        skew -= skew.transpose(0, 2, 1)
-        jacobians = J[:, :3] - np.einsum('pij,pjk->pik', skew, J[:, 3:])
+        J = np.array([cache[j] for j in joints]).reshape(near.size, 6, robot.nv)
+        # v_p = v_o + w x (p - o) = v_o - (p - o) x w, column by column of the angular rows
+        r = (world[near] - o[near])[:, :, None]
+        w = J[:, 3:]
+        cross = np.stack([r[:, 1] * w[:, 2] - r[:, 2] * w[:, 1],
+                          r[:, 2] * w[:, 0] - r[:, 0] * w[:, 2],
+                          r[:, 0] * w[:, 1] - r[:, 1] * w[:, 0]], axis=1)
         frames = np.repeat(GROUND_FRAME[None], near.size, axis=0)
-        jacobians = np.einsum('pji,pjk->pik', frames, jacobians)  # rows into each contact frame
+        jacobians = frames.transpose(0, 2, 1) @ (J[:, :3] - cross)  # rows into each contact frame
         return ContactPoints(self.owner[near], world[near], frames, jacobians)
 
 

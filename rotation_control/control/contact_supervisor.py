@@ -40,10 +40,9 @@ class ContactSupervisor:
             sorted list of geometry indices above a threshold.
         """
         K = len(self.robot.contacts)
-        force = np.zeros((K, 3))
-        torque = np.zeros((K, 3))
-        np.add.at(force, points.geometry, forces_world)
-        np.add.at(torque, points.geometry, np.cross(points.positions - com, forces_world))
+        owner = (np.arange(K)[:, None] == points.geometry[None, :]).astype(float)  # (K, P)
+        force = owner @ forces_world
+        torque = owner @ np.cross(points.positions - com, forces_world)
         loaded = ((np.linalg.norm(force, axis=1) > self.force_threshold)
                   | (np.linalg.norm(torque, axis=1) > self.torque_threshold))
         return [int(k) for k in np.flatnonzero(loaded)]

@@ -143,6 +143,7 @@ class RobotModel:
         """Set armature and viscous damping per joint from the servo models, if a servo config is named."""
         self.armature = np.zeros(self.na)
         self.damping = np.array(self.model.damping[BASE_DOFS:])
+        self.torque_resolution = np.zeros(self.na)  # N·m per command count; 0 = continuous
         self.actuator_models = {}
         if 'servos' not in config:
             return
@@ -156,7 +157,12 @@ class RobotModel:
                 raise ModelError(f"{servo_path}: joint {name} names model '{model_name}'; models in "
                                  f"{models_path}: {', '.join(sorted(models))}")
             i = self.joint_names.index(name)
-            self.armature[i] = models[model_name].get('armature', 0.0)
+            facts = models[model_name]
+            self.armature[i] = facts.get('armature', 0.0)
+            if 'current_unit' in facts and 'stall_current' in facts:
+                # one count of Goal Current, as joint torque: current_unit * stall torque / current
+                self.torque_resolution[i] = (float(facts['current_unit']) * float(facts['stall_torque'])
+                                             / float(facts['stall_current']))
             self.actuator_models[name] = model_name
         self.model.armature[BASE_DOFS:] = self.armature
 

@@ -12,6 +12,25 @@ import numpy as np
 DEFAULT_CONTROL_DT = 1.0 / 60.0  # [s], the paper's 60 Hz
 
 
+def actuator_torque(robot, tau):
+    """The torque a simulated servo produces for the command `tau` [N m], shape (na,).
+
+    As on the real bus in current mode, the command is an integer count of Goal Current: `tau` is
+    rounded to the joint's ``robot.torque_resolution`` (one count, about 5-6 mN m on RC-1's servos;
+    0 leaves it continuous) and clipped to the effort limit. Besides matching the hardware, the
+    rounding makes a run reproducible: the QP's solution differs between processes in its last
+    bits (ProxSuite's results depend on where its buffers sit in memory), far below one count.
+    """
+    limit = robot.effort_limit
+    resolution = getattr(robot, 'torque_resolution', None)
+    if resolution is not None and np.any(resolution > 0):
+        step = np.where(resolution > 0, resolution, 1.0)
+        tau = np.where(resolution > 0, np.round(tau / step) * step, tau)
+        # whole counts within the limit
+        limit = np.where(resolution > 0, np.floor(limit / step) * step, limit)
+    return np.minimum(np.maximum(tau, -limit), limit)
+
+
 @dataclass(frozen=True)
 class SimState:
     """Robot state at time `t` [s]: q, shape (nq,), and v, shape (nv,), in pinocchio conventions."""

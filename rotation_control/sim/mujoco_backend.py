@@ -14,7 +14,8 @@ import numpy as np
 import pinocchio as pin
 
 from rotation_control.errors import SimulationError
-from rotation_control.sim.backend import DEFAULT_CONTROL_DT, ContactForces, SimBackend, SimState
+from rotation_control.sim.backend import (DEFAULT_CONTROL_DT, ContactForces, SimBackend, SimState,
+                                          actuator_torque)
 from rotation_control.sim.mujoco_scene import FREE_JOINT, build_spec
 
 WATCHED_WARNINGS = ('mjWARN_BADQACC', 'mjWARN_BADQPOS', 'mjWARN_BADQVEL', 'mjWARN_BADCTRL',
@@ -106,7 +107,7 @@ class MujocoBackend(SimBackend):
         if tau.shape != (self.robot.na,):
             raise SimulationError(f'torque vector has shape {tau.shape}, expected ({self.robot.na},)')
         _check_finite('torque command', tau)
-        self.data.ctrl[self._act_idx] = np.clip(tau, -self.robot.effort_limit, self.robot.effort_limit)
+        self.data.ctrl[self._act_idx] = actuator_torque(self.robot, tau)
         for _ in range(self.substeps):
             mujoco.mj_step(self.model, self.data)
             self._raise_on_warning()

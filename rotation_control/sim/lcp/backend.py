@@ -27,7 +27,8 @@ import pinocchio as pin
 
 from rotation_control.errors import SimulationError
 from rotation_control.model.robot_model import BASE_DOFS
-from rotation_control.sim.backend import DEFAULT_CONTROL_DT, ContactForces, SimBackend, SimState
+from rotation_control.sim.backend import (DEFAULT_CONTROL_DT, ContactForces, SimBackend, SimState,
+                                          actuator_torque)
 from rotation_control.sim.lcp import kernel
 from rotation_control.sim.lcp.contacts import (RobotBoxes, RobotPoints, TerrainArrays,
                                                 detect_edges)
@@ -167,8 +168,7 @@ class LcpBackend(SimBackend):
                                   f'expected ({self.robot.na},)')
         if not math.isfinite(tau @ tau):
             _check_finite('torque command', tau)
-        limit = self.robot.effort_limit
-        self._tau = np.minimum(np.maximum(tau, -limit), limit)
+        self._tau = actuator_torque(self.robot, tau)
         h, model, data, q, v = self.control_dt, self.model, self.data, self._q, self._v
         pin.computeJointJacobians(model, data, q)
         pin.crba(model, data, q)
