@@ -35,13 +35,16 @@ class ProxQpSolver:
     """Dense ProxQP with box constraints, warm-started tick to tick.
 
     Args:
-        eps_abs: absolute tolerance on primal and dual residuals.
+        eps_abs: absolute tolerance on primal and dual residuals. 1e-9 rather than 1e-6: near 1e-6
+            the number of iterations, and so the solution's 7th digit, depends on where
+            ProxSuite's buffers land in memory, which makes closed-loop runs differ from process
+            to process; warm-started, the tighter tolerance costs no measurable time.
         max_iter: iteration cap per solve.
     """
 
     name = 'proxqp'
 
-    def __init__(self, eps_abs=1e-6, max_iter=300):
+    def __init__(self, eps_abs=1e-9, max_iter=300):
         self.eps_abs, self.max_iter = eps_abs, max_iter
         self._workspaces = {}
 

@@ -2,7 +2,8 @@
 
 One tick: dynamics terms once (pinocchio: M with armature, nonlinear effects, Jacobians, centroidal
 momentum matrix and its rate); pass 1 with every touching non-head candidate; the supervisor keeps
-the contacts that matter; pass 2 gives tau. Only tau is applied to the robot. A failed solve falls
+the contacts that matter; pass 2 gives tau (when it keeps them all, pass 2 is pass 1's QP, and
+pass 1's solution is used). Only tau is applied to the robot. A failed solve falls
 back to joint damping within the effort limits and reports the failure with the problem attached;
 the output is always finite and within limits.
 """
@@ -161,8 +162,13 @@ class WholeBodyController:
                 return self._fallback(v, problem, solutions, f'pass 1: {first.status}')
         else:
             ctx = self.context(q, v, centroidal, excursion_rotation, targets)
-        ctx2 = ctx.with_points(ctx.points.subset(active))
-        problem, second = self.solve(ctx2)
+        keep = ctx.points.subset(active)
+        if solutions and keep.count == ctx.points.count:
+            # Every pass-1 point stays: pass 2 would be the very same QP, solved already.
+            ctx2, second = ctx, solutions[0]   # and `problem` is pass 1's
+        else:
+            ctx2 = ctx.with_points(keep)
+            problem, second = self.solve(ctx2)
         solutions.append(second)
         if not second.found:
             return self._fallback(v, problem, solutions, f'pass 2: {second.status}')
