@@ -38,6 +38,8 @@ def run(args):
     controller = behavior.controller
     stages = {'indices': [], 'context': [], 'build': [], 'solve': [], 'tick': []}
     problems = []
+    solves = []   # every ProxQP solve actually made
+    reused = 0    # ticks whose pass 2 was pass 1's QP
     n = int(args.duration / backend.control_dt)
     for _ in range(n):
         state = backend.state()
@@ -53,12 +55,20 @@ def run(args):
         t4 = time.perf_counter()
         forces = controller.point_forces_world(ctx, first.x)
         active = controller.supervisor.select(ctx.points, forces, indices.com)
-        ctx2 = ctx.with_points(ctx.points.subset(active))
+        keep = ctx.points.subset(active)
         t5 = time.perf_counter()
-        problem2 = build_problem(ctx2, controller.objectives)
-        t6 = time.perf_counter()
-        second = controller.solver.solve(problem2)
-        t7 = time.perf_counter()
+        if keep.count == ctx.points.count:   # as the controller does: pass 2 is pass 1's QP
+            ctx2, problem2, second = ctx, problem, first
+            t6 = t7 = time.perf_counter()
+            reused += 1
+        else:
+            ctx2 = ctx.with_points(keep)
+            problem2 = build_problem(ctx2, controller.objectives)
+            t6 = time.perf_counter()
+            second = controller.solver.solve(problem2)
+            t7 = time.perf_counter()
+            solves.append(t7 - t6)
+        solves.append(t4 - t3)
         tau = second.x[ctx2.vars.tau] if second.found else np.zeros(robot.na)
         stages['indices'].append(t1 - t0)
         stages['context'].append(t2 - t1 + t5 - t4)
@@ -70,13 +80,14 @@ def run(args):
         runner.excursion.step(indices.angular_velocity, backend.control_dt)
     figures = {'behavior': args.behavior, 'ticks': n,
                'tick': summarize(stages['tick']),
+               'ticks_pass2_reused_pass1': reused,
                'where_the_time_goes_median_ms': {k: summarize(v)['median_ms']
                                                  for k, v in stages.items() if k != 'tick'}}
     solvers = {'proxqp_warm': None, 'proxqp_cold': ProxQpSolver(),
                'proxqp_sparse': ProxQpSparseSolver()}
     for name in filter(None, args.solvers.split(',')):
         solvers[name] = QpSolversSolver(name)
-    per_solve = {'proxqp_warm': [s / 2 for s in stages['solve']]}
+    per_solve = {'proxqp_warm': solves}
     for name, solver in solvers.items():
         if solver is None:
             continue
