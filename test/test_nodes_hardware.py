@@ -202,3 +202,61 @@ def test_dynamixel_backend_without_a_bus_fails_configure_with_a_clear_error(tmp_
         assert 'configure failed' in text and '/dev/rotation_control_no_such_port' in text
     finally:
         procs.stop_all()
+
+
+def test_integer_for_a_float_parameter_is_taken_as_a_float(tmp_path):
+    """`-p control_rate:=50` (an integer where the default is 50.0) starts the nodes: the
+    hardware ticks at 50 Hz, and estimator and supervisor given integers run the tick."""
+    from sensor_msgs.msg import JointState
+    from std_msgs.msg import String
+
+    from rotation_control.nodes import qos
+    domain = next_domain()
+    procs = Processes(domain, tmp_path)
+    hardware = procs.node('hardware_interface', '-p', 'control_rate:=50', '-p',
+                          'command_timeout:=1', '-p', 'safe_damping:=1', '-p',
+                          'diagnostics_period:=1')
+    others = [procs.node('state_estimator', '-p', 'ground_truth:=true', '-p', 'flight_accel:=2',
+                         '-p', 'use_sim_time:=true'),
+              procs.node('contact_supervisor', '-p', 'control_rate:=50', '-p', 'touch_height:=0',
+                         '-p', 'use_sim_time:=true')]
+    probe = Probe(domain, {'joints': (JointState, '/joint_states', qos.STATE),
+                           'active': (String, '/active_contacts', qos.STATE)},
+                  publishers={'command': (JointState, '/joint_commands', qos.STATE)})
+    try:
+        wait_for(lambda: probe.latest('joints'), 60, what='/joint_states')
+        first = answer(probe, ticks=3)
+        assert stamp_of(probe.latest('joints')) - stamp_of(first) == 20_000_000  # 1/50 s
+        wait_for(lambda: probe.latest('active'), 60, what='/active_contacts from the supervisor')
+        for proc in (hardware, *others):
+            assert proc.poll() is None, log_text(proc)[-2000:]
+    finally:
+        probe.close()
+        procs.stop_all()
+
+
+def test_parameters_take_integers_for_floats_and_refuse_other_types():
+    """Parameters: an integer override of a float parameter reads as a float, and so does an
+    integer set later; a string or a bool is refused; other parameters keep their type."""
+    import rclpy
+    from rclpy.context import Context
+    from rclpy.parameter import Parameter
+
+    from rotation_control.nodes.runtime import Parameters
+    context = Context()
+    rclpy.init(context=context, domain_id=next_domain())
+    try:
+        node = rclpy.create_node('parameters_test', context=context, parameter_overrides=[
+            Parameter('rate', value=60), Parameter('ticks', value=3)])
+        p = Parameters(node, {'rate': (30.0, 'a rate [Hz]'), 'ticks': (1, 'a count'),
+                              'name': ('x', 'a name')})
+        assert p('rate') == 60.0 and isinstance(p('rate'), float)
+        assert p('ticks') == 3 and p('name') == 'x'
+        assert node.set_parameters([Parameter('rate', value=120)])[0].successful
+        assert p('rate') == 120.0 and isinstance(p('rate'), float)
+        for bad in ('fast', True):
+            assert not node.set_parameters([Parameter('rate', value=bad)])[0].successful
+        assert p('rate') == 120.0
+        node.destroy_node()
+    finally:
+        context.try_shutdown()

@@ -10,13 +10,13 @@ import json
 import sys
 
 import numpy as np
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
+from rotation_control.nodes.runtime import Parameters
 
 PARAMETERS = {
     'robot': ('humanoid.yaml', 'robot config, a config/ name or a path'),
@@ -29,12 +29,11 @@ class BehaviorManager(Node):
 
     def __init__(self, **kwargs):
         super().__init__('behavior_manager', **kwargs)
-        for name, (default, text) in PARAMETERS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=text))
+        self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
         from rotation_control.behaviors import make_behavior
         from rotation_control.model import RobotModel
-        robot = RobotModel.load(self.get_parameter('robot').value)
-        name = self.get_parameter('behavior').value
+        robot = RobotModel.load(self.p('robot'))
+        name = self.p('behavior')
         behavior = make_behavior(name, robot)
         fixed = getattr(behavior, 'targets', None)
         targets = ({k: np.asarray(v).tolist() for k, v in fixed.items()}

@@ -6,12 +6,12 @@ JSON ``{"stamp_ns": ..., "active": [names], "candidates": [names]}``.
 """
 import sys
 
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from std_msgs.msg import String
 
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
+from rotation_control.nodes.runtime import Parameters
 from rotation_control.nodes.tick_inputs import subscribe_tick
 
 PARAMETERS = {
@@ -27,11 +27,10 @@ class ContactSupervisorNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('contact_supervisor', **kwargs)
-        for name, (default, text) in PARAMETERS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=text))
+        self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
         from rotation_control.nodes.behavior_steps import BehaviorStep
         self.robot, behavior = load_behavior(self)
-        self.step = BehaviorStep(behavior, self.get_parameter('touch_height').value)
+        self.step = BehaviorStep(behavior, self.p('touch_height'))
         self.candidates = [c.name for c in self.robot.contacts if not c.is_head]
         self.pub = self.create_publisher(String, '/active_contacts', qos.STATE,
                                          event_callbacks=qos.quiet_publisher())
@@ -50,10 +49,10 @@ def load_behavior(node):
 
     from rotation_control.behaviors import BEHAVIORS, make_behavior
     from rotation_control.model import RobotModel
-    robot = RobotModel.load(node.get_parameter('robot').value)
-    name = node.get_parameter('behavior').value
+    robot = RobotModel.load(node.p('robot'))
+    name = node.p('behavior')
     behavior = make_behavior(name, robot)
-    rate = node.get_parameter('control_rate').value
+    rate = node.p('control_rate')
     if hasattr(behavior, 'controller') and abs(behavior.controller.dt - 1.0 / rate) > 1e-12:
         # QP behaviors take the control period at construction; rebuild at this rate.
         from rotation_control.config_files import load_yaml

@@ -31,7 +31,7 @@ import time
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseArray
 from nav_msgs.msg import Odometry, Path
-from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from std_msgs.msg import String
@@ -39,7 +39,7 @@ from std_msgs.msg import String
 from rotation_control.errors import RotationControlError
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
-from rotation_control.nodes.runtime import diagnostic_array
+from rotation_control.nodes.runtime import Parameters, diagnostic_array
 
 PARAMETERS = {  # name: (default, description with units); read at each (re-)plan
     'robot': ('humanoid.yaml', 'robot config, a config/ name or a path'),
@@ -71,8 +71,7 @@ class FlightPlanner(Node):
 
     def __init__(self, **kwargs):
         super().__init__('flight_planner', **kwargs)
-        for name, (default, text) in PARAMETERS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=text))
+        self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
         self.add_on_set_parameters_callback(self._validate)
         self.target_pub = self.create_publisher(Odometry, '/flight_plan/centroidal_target',
                                                 qos.STATE, event_callbacks=qos.quiet_publisher())
@@ -87,10 +86,6 @@ class FlightPlanner(Node):
         self.plans = 0
         self.published = 0
         self.plan()
-
-    def p(self, name):
-        """Value of parameter `name`."""
-        return self.get_parameter(name).value
 
     def _validate(self, params):
         for param in params:

@@ -22,7 +22,7 @@ import threading
 import time
 
 import numpy as np
-from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import SetParametersResult
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 from rosgraph_msgs.msg import Clock
@@ -33,7 +33,7 @@ from rotation_control.errors import RotationControlError
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
 from rotation_control.nodes.commands import CommandRejected, check_tick, parse_command, safe_torque
-from rotation_control.nodes.runtime import diagnostic_array
+from rotation_control.nodes.runtime import Parameters, diagnostic_array
 
 BACKENDS = ('mujoco', 'lcp', 'dynamixel')
 PARAMETERS = {  # name: (default, description with units)
@@ -67,8 +67,7 @@ class HardwareInterface(LifecycleNode):
 
     def __init__(self, **kwargs):
         super().__init__('hardware_interface', **kwargs)
-        for name, (default, text) in PARAMETERS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=text))
+        self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
         self.add_on_set_parameters_callback(self._validate)
         self._validate_all()
         self.group = MutuallyExclusiveCallbackGroup()
@@ -86,10 +85,6 @@ class HardwareInterface(LifecycleNode):
         self._timeout_timer = self._diag_timer = None
 
     # -- parameters ----------------------------------------------------------------------------
-    def p(self, name):
-        """Value of parameter `name`."""
-        return self.get_parameter(name).value
-
     def _validate(self, params):
         for param in params:
             problem = _check(param.name, param.value)

@@ -132,3 +132,55 @@ def _text(value):
     if isinstance(value, float):
         return f'{value:.6g}'
     return str(value)
+
+
+class Parameters:
+    """The parameters of a node, declared from a table ``{name: (default, description)}``.
+
+    A parameter whose default is a float also takes an integer (``-p control_rate:=60``, a
+    params file's ``60``, ``ros2 param set ... 60``): it is declared with dynamic typing and
+    always read as a float. Its value must then be a number (not a bool, not a string), which
+    a set-parameters callback checks, since the static type check is off for it. Reading is a
+    dictionary look-up: the values are cached and refreshed after every accepted change, so
+    reading a parameter each tick costs nothing.
+    """
+
+    def __init__(self, node, table):
+        from rcl_interfaces.msg import ParameterDescriptor
+        self.node = node
+        self.floats = {n for n, (default, _) in table.items() if isinstance(default, float)}
+        node.add_on_set_parameters_callback(self._check_numbers)
+        for name, (default, text) in table.items():
+            node.declare_parameter(name, default, ParameterDescriptor(
+                description=text, dynamic_typing=name in self.floats))
+        self.values = {}
+        for name in table:
+            self.values[name] = self._typed(name, node.get_parameter(name).value)
+        node.add_post_set_parameters_callback(self._refresh)
+
+    def __call__(self, name):
+        """Value of parameter `name` (a float parameter as a float)."""
+        return self.values[name]
+
+    def _typed(self, name, value):
+        if name not in self.floats:
+            return value
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            from rotation_control.errors import ConfigError
+            raise ConfigError(f'parameter {name} must be a number, got {value!r}')
+        return float(value)
+
+    def _check_numbers(self, params):
+        from rcl_interfaces.msg import SetParametersResult
+        for param in params:
+            if param.name in self.floats and (isinstance(param.value, bool)
+                                              or not isinstance(param.value, (int, float))):
+                return SetParametersResult(successful=False,
+                                           reason=f'{param.name} must be a number, '
+                                                  f'got {param.value!r}')
+        return SetParametersResult(successful=True)
+
+    def _refresh(self, params):
+        for param in params:
+            if param.name in self.values:
+                self.values[param.name] = self._typed(param.name, param.value)

@@ -15,7 +15,6 @@ import sys
 
 from geometry_msgs.msg import PointStamped, QuaternionStamped, Vector3Stamped
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState
 
@@ -23,6 +22,7 @@ from rotation_control.errors import RotationControlError
 from rotation_control.indices import AngularExcursion, centroidal_state
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
+from rotation_control.nodes.runtime import Parameters
 from rotation_control.nodes.stamp_sync import StampSync
 from rotation_control.nodes.tick_inputs import subscribe_state
 
@@ -52,8 +52,7 @@ class StateEstimator(Node):
 
     def __init__(self, **kwargs):
         super().__init__('state_estimator', **kwargs)
-        for name, (default, text) in PARAMETERS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=text))
+        self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
         from rotation_control.model import RobotModel
         self.robot = RobotModel.load(self.p('robot'))
         self.order = cv.JointOrder(self.robot.joint_names)
@@ -85,10 +84,6 @@ class StateEstimator(Node):
             from rotation_control.estimation import FlatFootEstimator
             self.estimator = FlatFootEstimator(self.robot)
         self.get_logger().info(f'base state from {DESCRIPTIONS[source]}')
-
-    def p(self, name):
-        """Value of parameter `name`."""
-        return self.get_parameter(name).value
 
     def _tf_publisher(self):
         if not self.p('publish_tf'):

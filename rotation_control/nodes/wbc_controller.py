@@ -7,13 +7,13 @@ the hardware applies it to exactly that tick.
 """
 import sys
 
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
 from rotation_control.nodes.contact_supervisor import load_behavior
+from rotation_control.nodes.runtime import Parameters
 from rotation_control.nodes.tick_inputs import subscribe_tick
 
 PARAMETERS = {
@@ -28,8 +28,7 @@ class WbcControllerNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('wbc_controller', **kwargs)
-        for name, (default, text) in PARAMETERS.items():
-            self.declare_parameter(name, default, ParameterDescriptor(description=text))
+        self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
         from rotation_control.nodes.behavior_steps import BehaviorStep
         self.robot, behavior = load_behavior(self)
         self.step = BehaviorStep(behavior)
