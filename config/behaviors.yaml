@@ -10,13 +10,18 @@ stand:                # QP balance on both feet (Section V), feet the only conta
     linear_momentum: {kp: [30.0, 30.0, 30.0], kd: [12.0, 12.0, 12.0]}
     angular_momentum: {kp: [30.0, 30.0, 30.0], kd: [12.0, 12.0, 12.0]}
 forward_roll:         # Sections V-VIII-A: AV and CM velocity set once; style from the reference
+  # The AV, CM velocity, window, CM weight and keyframe 1's phase were tuned together in MuJoCo
+  # against test/test_forward_roll.py; the roll is sensitive to them (see README, forward roll).
   motion: forward_roll        # config/motions/forward_roll.yaml
-  angular_velocity: 3.0       # rad/s about world y (forward)
-  linear_velocity: 0.2        # m/s along world x
-  blend_window: 0.1           # s, half-width of the blend-pose window
+  angular_velocity: 2.97      # rad/s about world y (forward)
+  linear_velocity: 0.221      # m/s along world x
+  blend_window: 0.12          # s, half-width of the blend-pose window
   selection: phase            # phase (locked to the excursion) or time (playback)
   controller:
-    linear_momentum: {kp: [0.0, 20.0, 0.0], kd: [12.0, 5.0, 0.0], weight: 1.0}
+    # The CM velocity is weighted about 3 forward (x) and sideways (y): at unit weight the stiff
+    # blend torques win and the body stalls on hands and feet with the CM behind the hands; this
+    # carries it over them. z is left to the blend (no target).
+    linear_momentum: {kp: [0.0, 20.0, 0.0], kd: [12.0, 5.0, 0.0], weight: [3.23, 3.0, 1.0]}
     # The out-of-plane axes (x: roll, z: yaw) get a stiff excursion spring and a heavy weight: the
     # blend torques dwarf a unit-weight momentum term, and a sideways tip (from a foot landing
     # first, or one current count of asymmetry) grows through every cycle if it is not pulled

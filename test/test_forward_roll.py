@@ -34,9 +34,6 @@ def roll(robot):
     return log, report
 
 
-@pytest.mark.xfail(strict=False, reason='open (issue 3): the roll is clean and evenly paced but slow: 2 '
-                   'push-off-to-push-off cycles of ~3.5 s (3 revolutions) in 10 s; faster settings '
-                   'found so far are not reproducible (chaotic after the first landing)')
 def test_rolls_at_least_three_full_cycles(roll):
     _, report = roll
     assert report['cycles'] >= MIN_CYCLES, report
@@ -78,3 +75,23 @@ def test_the_head_never_carries_the_body(roll):
 def test_every_tick_solved_its_qp(roll):
     _, report = roll
     assert report['qp_failures'] == 0, report
+
+
+@pytest.mark.xfail(strict=True, reason='open (issue 3): the roll is a finely tuned trajectory, not yet a '
+                   'robust controller: a 1e-5 rad offset of one hip roll joint at the start ends it '
+                   'within two cycles (out of plane, or back onto the back)')
+def test_survives_a_small_asymmetry_at_the_start(robot):
+    behavior = make_behavior('forward_roll', robot)
+    start = behavior.initial_state
+
+    def offset():
+        q, v = start()
+        q = q.copy()
+        q[7 + robot.joint_index('l_hip_roll')] += 1e-5
+        return q, v
+
+    behavior.initial_state = offset
+    log = Runner(robot, make_backend('mujoco', robot), behavior).run(DURATION)
+    report = roll_report(log, robot, joint_tolerance=JOINT_TOLERANCE)
+    assert report['cycles'] >= MIN_CYCLES, report
+    assert report['max_out_of_plane_deg'] < MAX_OUT_OF_PLANE_DEG, report

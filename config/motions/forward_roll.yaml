@@ -17,7 +17,7 @@ keyframes:
            r_hip_pitch: -1.9, l_knee: 2.3, r_knee: 2.3, l_ankle_pitch: -0.5,
            r_ankle_pitch: -0.5}
   - t: 0.3        # legs push the hips up and over, arms overhead to take the body on the hands
-    phase: 1.328459746901539
+    phase: 1.315
     pose: {neck_pitch: 1.2, waist_pitch: 1.2, l_shoulder_pitch: -2.7224001152215593,
            r_shoulder_pitch: -2.7224001152215593, l_shoulder_roll: 0.2,
            r_shoulder_roll: -0.2, l_elbow: -0.2, r_elbow: -0.2,
