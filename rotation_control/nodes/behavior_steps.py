@@ -33,6 +33,7 @@ class BehaviorStep:
         self.touch_height = float(touch_height)
         self.names = self.robot.contact_names
         self.last_ok = True
+        self._heights = None
 
     def active_contacts(self, state, centroidal, excursion):
         """Names of the contacts the controller may use this tick."""
@@ -54,7 +55,40 @@ class BehaviorStep:
         return out.tau
 
     def _touching(self, q):
+        """Names of the non-head geometry whose lowest point (``ContactGeometry.lowest_point``,
+        up = z) is below ``touch_height``; every corner's height at once, from each moving
+        joint's placement (the corners in their joint frame are constant, built once)."""
         import pinocchio as pin
         pin.forwardKinematics(self.robot.model, self.robot.data, q)
-        return [c.name for c in self.robot.contacts if not c.is_head
-                and c.lowest_point(self.robot.data.oMi[c.joint_id])[2] < self.touch_height]
+        if self._heights is None:
+            self._heights = _CornerHeights([c for c in self.robot.contacts if not c.is_head])
+        z = self._heights.lowest(self.robot.data.oMi)
+        return [self._heights.names[k] for k in np.flatnonzero(z < self.touch_height)]
+
+
+class _CornerHeights:
+    """Lowest height of each contact geometry: its box corners (or sphere centre, less the
+    radius) in its joint's frame, placed by that joint's world placement."""
+
+    def __init__(self, contacts):
+        self.names = [c.name for c in contacts]
+        self.joints = sorted({c.joint_id for c in contacts})
+        slot = {j: k for k, j in enumerate(self.joints)}
+        points, owner, starts, radius = [], [], [], []
+        for c in contacts:
+            local = c.corners_local()                      # (m, 3) in the primitive frame
+            in_joint = local @ c.placement.rotation.T + c.placement.translation
+            starts.append(sum(len(p) for p in points))
+            points.append(in_joint)
+            owner += [slot[c.joint_id]] * len(in_joint)
+            radius.append(c.size[0] if c.kind == 'sphere' else 0.0)
+        self.points = np.vstack(points)                     # (N, 3) in joint frames
+        self.owner = np.array(owner)
+        self.starts = np.array(starts)
+        self.radius = np.array(radius)
+
+    def lowest(self, oMi):
+        """Lowest height [m] of each geometry, shape (n,), for the joint placements `oMi`."""
+        rows = np.array([oMi[j].homogeneous[2] for j in self.joints])[self.owner]  # R[2], p_z
+        z = np.einsum('ij,ij->i', self.points, rows[:, :3]) + rows[:, 3]
+        return np.minimum.reduceat(z, self.starts) - self.radius
