@@ -30,7 +30,8 @@ def seconds_to_ns(t):
 
 def stamp(ns):
     """builtin_interfaces/Time of integer nanoseconds."""
-    return Time(sec=int(ns // NS), nanosec=int(ns % NS))
+    sec, nanosec = divmod(int(ns), NS)
+    return Time(sec=sec, nanosec=nanosec)
 
 
 def stamp_ns(time_msg):
@@ -43,10 +44,16 @@ def joint_state(ns, names, position, velocity, effort=()):
     msg = JointState()
     msg.header.stamp = stamp(ns)
     msg.name = list(names)
-    msg.position = [float(x) for x in position]
-    msg.velocity = [float(x) for x in velocity]
-    msg.effort = [float(x) for x in effort]
+    msg.position = floats(position)
+    msg.velocity = floats(velocity)
+    msg.effort = floats(effort)
     return msg
+
+
+def floats(values):
+    """A list of Python floats of `values` (a numpy array or a sequence of numbers), converted
+    in one numpy call rather than element by element."""
+    return np.asarray(values, dtype=float).ravel().tolist()
 
 
 def odometry(ns, q, v, frame_id='odom', child_frame_id='base_link'):
@@ -56,11 +63,9 @@ def odometry(ns, q, v, frame_id='odom', child_frame_id='base_link'):
     msg.header.frame_id = frame_id
     msg.child_frame_id = child_frame_id
     p, o = msg.pose.pose.position, msg.pose.pose.orientation
-    p.x, p.y, p.z = (float(x) for x in q[:3])
-    o.x, o.y, o.z, o.w = (float(x) for x in q[3:7])
+    p.x, p.y, p.z, o.x, o.y, o.z, o.w = floats(q[:7])
     lin, ang = msg.twist.twist.linear, msg.twist.twist.angular
-    lin.x, lin.y, lin.z = (float(x) for x in v[:3])
-    ang.x, ang.y, ang.z = (float(x) for x in v[3:6])
+    lin.x, lin.y, lin.z, ang.x, ang.y, ang.z = floats(v[:6])
     return msg
 
 
@@ -115,10 +120,10 @@ def imu(ns, quat_xyzw, angular_velocity, specific_force, frame_id='base_link'):
     msg.header.stamp = stamp(ns)
     msg.header.frame_id = frame_id
     o = msg.orientation
-    o.x, o.y, o.z, o.w = (float(x) for x in quat_xyzw)
+    o.x, o.y, o.z, o.w = floats(quat_xyzw)
     w, a = msg.angular_velocity, msg.linear_acceleration
-    w.x, w.y, w.z = (float(x) for x in angular_velocity)
-    a.x, a.y, a.z = (float(x) for x in specific_force)
+    w.x, w.y, w.z = floats(angular_velocity)
+    a.x, a.y, a.z = floats(specific_force)
     return msg
 
 
@@ -127,7 +132,7 @@ def vector3_stamped(ns, vector, frame_id='odom'):
     msg = Vector3Stamped()
     msg.header.stamp = stamp(ns)
     msg.header.frame_id = frame_id
-    msg.vector.x, msg.vector.y, msg.vector.z = (float(x) for x in vector)
+    msg.vector.x, msg.vector.y, msg.vector.z = floats(vector)
     return msg
 
 
@@ -136,7 +141,7 @@ def point_stamped(ns, point, frame_id='odom'):
     msg = PointStamped()
     msg.header.stamp = stamp(ns)
     msg.header.frame_id = frame_id
-    msg.point.x, msg.point.y, msg.point.z = (float(x) for x in point)
+    msg.point.x, msg.point.y, msg.point.z = floats(point)
     return msg
 
 
@@ -146,7 +151,7 @@ def quaternion_stamped(ns, quat_xyzw, frame_id='odom'):
     msg.header.stamp = stamp(ns)
     msg.header.frame_id = frame_id
     q = msg.quaternion
-    q.x, q.y, q.z, q.w = (float(x) for x in quat_xyzw)
+    q.x, q.y, q.z, q.w = floats(quat_xyzw)
     return msg
 
 
@@ -204,8 +209,8 @@ def matrix_to_quat(rotation):
 def _set_pose(pose, position, rotation):
     """Fill a geometry_msgs/Pose from a position [m] and a rotation matrix."""
     p, o = pose.position, pose.orientation
-    p.x, p.y, p.z = (float(x) for x in position)
-    o.x, o.y, o.z, o.w = (float(x) for x in matrix_to_quat(rotation))
+    p.x, p.y, p.z = floats(position)
+    o.x, o.y, o.z, o.w = floats(matrix_to_quat(rotation))
 
 
 def centroidal_target(ns, sample, frame_id='odom'):
@@ -220,8 +225,8 @@ def centroidal_target(ns, sample, frame_id='odom'):
     msg.header.frame_id = msg.child_frame_id = frame_id
     _set_pose(msg.pose.pose, sample.com, sample.excursion_rotation)
     lin, ang = msg.twist.twist.linear, msg.twist.twist.angular
-    lin.x, lin.y, lin.z = (float(x) for x in sample.com_velocity)
-    ang.x, ang.y, ang.z = (float(x) for x in sample.angular_velocity)
+    lin.x, lin.y, lin.z = floats(sample.com_velocity)
+    ang.x, ang.y, ang.z = floats(sample.angular_velocity)
     return msg
 
 
@@ -264,6 +269,6 @@ def tf_message(ns, q_base, frame_id='odom', child_frame_id='base_link'):
     t.header.frame_id = frame_id
     t.child_frame_id = child_frame_id
     tr, r = t.transform.translation, t.transform.rotation
-    tr.x, tr.y, tr.z = (float(x) for x in q_base[:3])
-    r.x, r.y, r.z, r.w = (float(x) for x in q_base[3:7])
+    tr.x, tr.y, tr.z = floats(q_base[:3])
+    r.x, r.y, r.z, r.w = floats(q_base[3:7])
     return TFMessage(transforms=[t])
