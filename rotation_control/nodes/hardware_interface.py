@@ -303,7 +303,7 @@ class HardwareInterface(LifecycleNode):
 
     def _publish_tick(self):
         """Publish the tick: what the estimator waits for first, then the rest."""
-        r = self.reading = self.plant.reading()
+        r = self.reading = self.plant.reading(contacts=False)
         ns = r.stamp_ns
         frame, base = self.p('odom_frame'), self.p('base_frame')
         self._published_at = time.perf_counter()
@@ -314,8 +314,10 @@ class HardwareInterface(LifecycleNode):
         imu_frame = self.p('imu_frame')
         qos.publish_if_heard(self.imu_pub, lambda: cv.imu(ns, *r.imu, frame_id=imu_frame))
         if self.p('publish_ground_truth'):
-            qos.publish_if_heard(self.contacts_pub, lambda: cv.contact_forces(
-                ns, r.contacts.names, r.contacts.forces, frame))
+            def contacts():  # computed only for a subscriber (the state is still the tick's)
+                c = self.plant.contact_forces()
+                return cv.contact_forces(ns, c.names, c.forces, frame)
+            qos.publish_if_heard(self.contacts_pub, contacts)
 
     # -- free-running --------------------------------------------------------------------------
     def _free_run(self):

@@ -43,31 +43,39 @@ class SimPlant:
         self.robot, self.backend = robot, backend
         self.control_dt = backend.control_dt
         self._tau = np.zeros(robot.na)
-        self._v_world_prev = None
+        self._v_world_prev = self._v_world_now = None
 
     def reset(self, q, v):
         """Put the simulator in state (q, v) at t = 0."""
         self.backend.reset(q, v)
         self._tau = np.zeros(self.robot.na)
-        self._v_world_prev = None
+        self._v_world_prev = self._v_world_now = None
 
-    def reading(self):
-        """The state now, with the IMU's specific force from the change of base velocity."""
+    def reading(self, contacts=True):
+        """The state now, with the IMU's specific force from the change of base velocity;
+        ``contacts=False`` leaves the contact forces out (None), for a tick nobody reads them."""
         s = self.backend.state()
         R = quat_to_matrix(s.q[3:7])
         v_world = R @ s.v[:3]
+        self._v_world_now = v_world  # the base velocity step() starts from, until it steps
         accel = np.zeros(3) if self._v_world_prev is None else (
             (v_world - self._v_world_prev) / self.control_dt)
         specific_force = R.T @ (accel - self.robot.gravity)
         return Reading(stamp_ns=seconds_to_ns(s.t), q=s.q[7:].copy(), v=s.v[6:].copy(),
                        tau=self._tau.copy(), base_q=s.q[:7].copy(), base_v=s.v[:6].copy(),
                        imu=(s.q[3:7].copy(), s.v[3:6].copy(), specific_force),
-                       contacts=self.backend.contact_forces())
+                       contacts=self.backend.contact_forces() if contacts else None)
+
+    def contact_forces(self):
+        """The core ContactForces now."""
+        return self.backend.contact_forces()
 
     def step(self, tau, command=None):
         """Apply torques `tau` [N m] for one control period."""
-        before = self.backend.state()
-        self._v_world_prev = quat_to_matrix(before.q[3:7]) @ before.v[:3]
+        if self._v_world_now is None:   # no reading since the last step
+            before = self.backend.state()
+            self._v_world_now = quat_to_matrix(before.q[3:7]) @ before.v[:3]
+        self._v_world_prev, self._v_world_now = self._v_world_now, None
         self.backend.step(tau)
         self._tau = getattr(self.backend, 'applied_torque', lambda: np.asarray(tau))()
 
