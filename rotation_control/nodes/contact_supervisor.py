@@ -35,7 +35,8 @@ class ContactSupervisorNode(Node):
         self.pub = self.create_publisher(String, '/active_contacts', qos.STATE,
                                          event_callbacks=qos.quiet_publisher())
         self.last = None
-        subscribe_tick(self, self._on_tick, lambda ns: self.last and self.pub.publish(self.last))
+        subscribe_tick(self, self._on_tick, lambda ns: self.last and self.pub.publish(self.last),
+                       lazy_centroidal=self.step.qp is None)
 
     def _on_tick(self, ns, state, centroidal, excursion, _):
         active = self.step.active_contacts(state, centroidal, excursion)

@@ -24,14 +24,18 @@ def subscribe_state(node, key, msg_type, topic, callback, **kwargs):
                                     event_callbacks=qos.quiet_subscription(), **kwargs)
 
 
-def subscribe_tick(node, on_tick, on_repeat, with_active=False):
+def subscribe_tick(node, on_tick, on_repeat, with_active=False, lazy_centroidal=False):
     """Subscribe `node` to the inputs of a tick; call ``on_tick(ns, state, centroidal, excursion,
-    active)`` once all arrived with the same stamp (active: names, or None)."""
+    active)`` once all arrived with the same stamp (active: names, or None).
+
+    `lazy_centroidal`: the centroidal state is computed when first read (behaviors without a
+    QP, which may not read it: ``hold``); otherwise before ``on_tick``, as the QP expects."""
     order = cv.JointOrder(node.robot.joint_names)
 
     def complete(ns, msgs):
         state = cv.sim_state(ns, msgs['odom'], msgs['joints'], order)
-        centroidal = centroidal_state(node.robot, state.q, state.v)
+        centroidal = (LazyCentroidal(node.robot, state.q, state.v) if lazy_centroidal
+                      else centroidal_state(node.robot, state.q, state.v))
         excursion = excursion_from(cv.vector(msgs['excursion']),
                                    cv.quaternion(msgs['excursion_orientation']))
         active = cv.parse_stamped_json(msgs['active'])[1]['active'] if with_active else None
@@ -46,3 +50,18 @@ def subscribe_tick(node, on_tick, on_repeat, with_active=False):
         subscribe_state(node, 'active', String, '/active_contacts',
                         lambda m: sync.add('active', cv.parse_stamped_json(m)[0], m))
     return sync
+
+
+class LazyCentroidal:
+    """``centroidal_state(robot, q, v)``, computed on the first read of any of its fields."""
+
+    def __init__(self, robot, q, v):
+        self._args = (robot, q, v)
+        self._state = None
+
+    def __getattr__(self, name):
+        if name.startswith('_'):
+            raise AttributeError(name)
+        if self._state is None:
+            self._state = centroidal_state(*self._args)
+        return getattr(self._state, name)

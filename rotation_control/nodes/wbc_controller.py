@@ -37,7 +37,7 @@ class WbcControllerNode(Node):
         self.last = None
         self.failures = 0
         subscribe_tick(self, self._on_tick, lambda ns: self.last and self.pub.publish(self.last),
-                       with_active=True)
+                       with_active=True, lazy_centroidal=self.step.qp is None)
 
     def _on_tick(self, ns, state, centroidal, excursion, active):
         tau = self.step.command(state, centroidal, excursion, active)
