@@ -50,15 +50,16 @@ def test_graph_resolves_to_known_executables(name):
 
 
 def test_arguments_substitute_with_yaml_types_and_conditions():
-    """name:=value arguments reach every node; `composed` swaps three processes for one."""
+    """name:=value arguments reach every node; `composed` runs the graph in one process."""
     graph = Graph.load('sim_roll')
     specs = {s.name: s for s in graph.resolve({'behavior': 'forward_roll', 'control_rate': '120'})}
     assert specs['wbc_controller'].parameters['wbc_controller']['behavior'] == 'forward_roll'
     assert specs['hardware_interface'].parameters['hardware_interface']['control_rate'] == 120
     assert specs['wbc_controller'].respawn
     composed = {s.name: s for s in graph.resolve({'composed': 'true'})}
-    assert 'control' in composed and 'wbc_controller' not in composed
-    assert composed['control'].nodes == ['state_estimator', 'contact_supervisor', 'wbc_controller']
+    assert set(composed) == {'control', 'robot_state_publisher'}
+    assert composed['control'].nodes == ['hardware_interface', 'state_estimator',
+                                         'contact_supervisor', 'wbc_controller', 'behavior_manager']
     assert set(composed['control'].params_document()) == set(composed['control'].nodes)
 
 

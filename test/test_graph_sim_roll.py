@@ -154,6 +154,47 @@ def test_every_process_exits_cleanly_on_sigint(graph):
             os.kill(pid, 0)
 
 
+def test_composed_graph_in_one_process_reproduces_the_in_process_runner(tmp_path):
+    """composed:=true: hardware, estimator, supervisor, controller and behavior manager in one
+    process, messages handed over in-process where nothing else listens (this probe listens
+    to /odom and /active_contacts, which then go through DDS); lockstep ticks every 1/60 s, the
+    same base position as the Runner's, and a clean exit on SIGINT."""
+    from rotation_control.behaviors import make_behavior
+    from rotation_control.model import RobotModel
+    from rotation_control.runner import Runner
+    from rotation_control.sim import make_backend
+    domain = next_domain()
+    procs = Processes(domain, tmp_path)
+    launcher = launch(procs, 'composed:=true', 'command_timeout:=0.5')
+    probe = Probe(domain, {key: topic for key, topic in topics().items()
+                           if key in ('odom', 'active', 'diag')})
+    try:
+        wait_for(lambda: len(probe.get('odom')) > 120, STARTUP, what='2 s of /odom')
+        assert set(launcher_pids(log_text(launcher))) == {'control'}
+        odom = {stamp_of(m): m for _, m in probe.get('odom')}
+        steps = np.diff(sorted(odom))
+        assert np.all(np.abs(steps - TICK_NS) <= 1), 'a tick skipped'
+        tick = max(odom) // TICK_NS - 2
+        robot = RobotModel.load()
+        runner = Runner(robot, make_backend('mujoco', robot, control_dt=1 / 60),
+                        make_behavior('hold', robot))
+        runner.reset()
+        for _ in range(tick):
+            runner.tick()
+        msg = odom[min(odom, key=lambda s: abs(s - tick * TICK_NS))]
+        p = msg.pose.pose.position
+        np.testing.assert_allclose([p.x, p.y, p.z], runner.backend.state().q[:3], atol=1e-9)
+        assert probe.latest('active') is not None
+        values = diagnostics_values(probe.latest('diag'))
+        assert values['command_source'] == 'controller' and int(values.get('timeouts', 0)) == 0
+        launcher.send_signal(signal.SIGINT)
+        assert launcher.wait(timeout=30) == 0, log_text(launcher)[-3000:]
+        assert 'every process exited cleanly' in log_text(launcher)
+    finally:
+        probe.close()
+        procs.stop_all()
+
+
 def test_launcher_exits_non_zero_when_a_node_dies(tmp_path):
     """A process that dies on its own takes the graph down with a non-zero exit code."""
     import os

@@ -114,7 +114,7 @@ class Probe:
         self.messages = defaultdict(list)
         self.lock = threading.Lock()
         for key, (msg_type, topic, qos) in topics.items():
-            self.node.create_subscription(msg_type, topic, self._recorder(key), qos)
+            self.node.create_subscription(msg_type, topic, self._recorder(key), _deep(qos))
         self.pubs = {key: self.node.create_publisher(t, topic, qos)
                      for key, (t, topic, qos) in (publishers or {}).items()}
         self.executor = SingleThreadedExecutor(context=self.context)
@@ -154,6 +154,16 @@ class Probe:
         self.context.try_shutdown()
         self.thread.join(timeout=2)
         self.node.destroy_node()
+
+
+def _deep(qos):
+    """`qos` with a reader history deep enough that a probe slower than the graph (its
+    Python thread falls behind a fast lockstep graph) still records every message."""
+    from rclpy.qos import DurabilityPolicy, QoSProfile
+    if qos.durability == DurabilityPolicy.TRANSIENT_LOCAL:
+        return qos
+    return QoSProfile(history=qos.history, depth=max(qos.depth, 10000),
+                      reliability=qos.reliability, durability=qos.durability)
 
 
 def diagnostics_values(msg):

@@ -13,7 +13,7 @@ arguments:
   lockstep: {default: true, description: 'step only when the tick''s command arrived'}
   command_timeout: {default: 0.25, description: 'lockstep wait for a command [s] (wall time)'}
   ground_truth: {default: true, description: 'estimator uses the simulator''s base state'}
-  composed: {default: false, description: 'estimator, supervisor, controller in one process'}
+  composed: {default: false, description: 'the whole graph (simulator included) in one process'}
   stats_path: {default: '', description: 'hardware tick statistics (JSON) written at exit'}
   realtime_priority: {default: 0, description: 'free-running loop SCHED_FIFO priority (0: off)'}
   flight_planner: {default: false, description: 'also run the flight planner (targets only)'}
@@ -65,14 +65,15 @@ nodes:                       # parameters of each node, wherever it runs
     robot_description: {file: urdf/humanoid.urdf}
 
 processes:
-  - {name: hardware_interface, executable: hardware_interface, lifecycle: true}
+  - {name: hardware_interface, executable: hardware_interface, lifecycle: true, unless: composed}
   - {name: state_estimator, executable: state_estimator, unless: composed}
   - {name: contact_supervisor, executable: contact_supervisor, unless: composed}
   - {name: wbc_controller, executable: wbc_controller, unless: composed,
      respawn: true, respawn_delay: 1.0}   # the hardware holds the safe command meanwhile
-  - {name: control, executable: rotation_control_nodes, if: composed,
-     nodes: [state_estimator, contact_supervisor, wbc_controller]}
-  - {name: behavior_manager, executable: behavior_manager}
+  - {name: control, executable: rotation_control_nodes, if: composed,   # one process: a tick
+     nodes: [hardware_interface, state_estimator, contact_supervisor,     # is callbacks in one
+             wbc_controller, behavior_manager]}                           # thread (no respawn)
+  - {name: behavior_manager, executable: behavior_manager, unless: composed}
   - {name: flight_planner, executable: flight_planner, if: flight_planner}
   - {name: robot_state_publisher, package: robot_state_publisher,
      executable: robot_state_publisher, optional: true}   # link transforms on /tf (ROS 2 install)

@@ -6,7 +6,8 @@ hardware node itself and written to its statistics file at exit:
 * lockstep at 60 Hz, one process per node: the per-tick pipeline latency (state published by the
   hardware -> estimator -> supervisor -> controller -> command back at the hardware) and the
   real-time factor (simulated time over wall time, from the first command to shutdown);
-* the same with estimator, supervisor and controller composed in one process;
+* the same composed in one process (``composed:=true``: hardware, estimator, supervisor,
+  controller and behavior manager; per-tick messages handed over in-process);
 * free-running at 200 Hz: the deadline-miss rate of the fixed-rate loop, and how often the
   controller's command was fresh enough to apply (else the safe command); with the whole graph,
   with the hardware node alone, and with the whole graph and the loop thread at SCHED_FIFO.
@@ -115,8 +116,7 @@ def _run_graph(assignments, duration, startup_timeout, domain, only=None, probe=
     launcher.start()
     try:
         deadline = time.monotonic() + startup_timeout
-        while not any('commands are back' in ln or 'active' in ln for ln in lines
-                      if ln.startswith('[hardware_interface]')):
+        while not any('[hardware_interface]: active' in ln for ln in lines):
             if time.monotonic() > deadline or not launcher.poll():
                 raise RuntimeError('the graph did not start:\n' + '\n'.join(lines[-30:]))
             time.sleep(0.1)

@@ -1,13 +1,19 @@
-"""`rotation_control_nodes NODE...`: several of the graph's nodes in one process, one executor.
+"""`rotation_control_nodes NODE...`: several of the graph's nodes in one process.
 
-Composition as in ros2/examples' ``composed.py``: the nodes are the same classes, spun by one
-SingleThreadedExecutor, so a tick crosses fewer process boundaries (the lockstep graph's latency
-is mostly process wake-ups on a small machine). Parameters come from the usual ``--ros-args``
-(a params file with one section per node name).
+Composition as in ros2/examples' ``composed.py``: the nodes are the same classes, spun together
+(:func:`rotation_control.nodes.runtime.run_node`), so a tick crosses no process boundary: in
+sim_roll with ``composed:=true`` the hardware (simulator), estimator, supervisor, controller
+and behavior manager share one process, and a lockstep tick is a chain of callbacks in one
+thread. A message on a per-tick topic that only these nodes subscribe to is handed over
+in-process (:class:`rotation_control.nodes.runtime.IntraProcess`); with a subscriber
+elsewhere it goes through DDS as between processes. ``hardware_interface`` is configured and
+activated on start (its ``autostart``). Parameters come from the usual ``--ros-args`` (a params
+file with one section per node name).
 """
 import sys
 
 COMPOSABLE = {
+    'hardware_interface': 'rotation_control.nodes.hardware_interface:HardwareInterface',
     'state_estimator': 'rotation_control.nodes.state_estimator:StateEstimator',
     'contact_supervisor': 'rotation_control.nodes.contact_supervisor:ContactSupervisorNode',
     'wbc_controller': 'rotation_control.nodes.wbc_controller:WbcControllerNode',
@@ -39,7 +45,12 @@ def main(args=None):
         print(f"usage: rotation_control_nodes NODE... [--ros-args ...]; nodes: "
               f"{', '.join(COMPOSABLE)}", file=sys.stderr)
         sys.exit(2)
-    sys.exit(run_node(node_classes(names), argv, subscriptions_first=True))
+    after_create = None
+    if 'hardware_interface' in names:  # first: it is the node autostart configures
+        names = ['hardware_interface'] + [n for n in names if n != 'hardware_interface']
+        from rotation_control.nodes.hardware_interface import _autostart as after_create
+    sys.exit(run_node(node_classes(names), argv, after_create=after_create,
+                      subscriptions_first=True))
 
 
 if __name__ == '__main__':

@@ -36,7 +36,14 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
     code = 0
     with rclpy.init(args=args if args is not None else sys.argv,
                     signal_handler_options=SignalHandlerOptions.NO):
-        executor = SingleThreadedExecutor()
+        kind = executor_kind()
+        if kind == 'events':
+            from rclpy.experimental import EventsExecutor
+            executor = EventsExecutor()
+        else:
+            executor = SingleThreadedExecutor()
+        if kind != 'loop':
+            subscriptions_first = False
         nodes = []
         try:
             for make in factories:
@@ -44,7 +51,8 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
                 executor.add_node(nodes[-1])
             if after_create is not None:
                 code = after_create(nodes[0]) or 0
-            loop = SubscriptionLoop(nodes) if subscriptions_first else None
+            loop = (SubscriptionLoop(nodes, intra_process=len(nodes) > 1 and intra_process())
+                    if subscriptions_first else None)
             next_service = 0.0
             while code == 0 and rclpy.ok() and not STOP.is_set():
                 if loop is None:
@@ -67,6 +75,31 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
 
 
 SERVICE_PERIOD = 0.02  # s, between executor passes for services and timers
+DDS_POLL_PERIOD = 0.002  # s, longest time without a look at DDS while in-process messages flow
+
+
+def intra_process():
+    """Whether composed nodes hand messages over in-process (:class:`IntraProcess`): yes
+    unless ``ROTATION_CONTROL_INTRA_PROCESS`` is ``0`` (to compare, or to rule it out)."""
+    import os
+    return os.environ.get('ROTATION_CONTROL_INTRA_PROCESS', '1') != '0'
+
+
+EXECUTORS = ('loop', 'events', 'single')
+
+
+def executor_kind():
+    """How nodes are spun, from ``ROTATION_CONTROL_EXECUTOR`` (default ``loop``): ``loop`` is
+    :class:`SubscriptionLoop` for the subscriptions of nodes run with ``subscriptions_first``
+    and a SingleThreadedExecutor for the rest; ``events`` rclpy's EventsExecutor
+    (``rclpy.experimental``) for everything; ``single`` a SingleThreadedExecutor for
+    everything. For comparing them (``rotation-control bench graph``)."""
+    import os
+    kind = os.environ.get('ROTATION_CONTROL_EXECUTOR', '') or 'loop'
+    if kind not in EXECUTORS:
+        from rotation_control.errors import unknown_choice
+        raise unknown_choice('ROTATION_CONTROL_EXECUTOR', kind, EXECUTORS)
+    return kind
 
 
 class SubscriptionLoop:
@@ -75,23 +108,52 @@ class SubscriptionLoop:
     rclpy's executor rebuilds its wait set from every entity (services, events, guard
     conditions) on each wake; a node that only reacts to per-tick messages pays that for each
     message. Subscriptions created after construction are picked up on the next call.
+
+    `intra_process` (nodes composed in one process): a message published on a volatile topic
+    that only subscriptions of these nodes listen to is handed to them directly, in publish
+    order, as the same message object, keeping the last ``depth`` per subscription as DDS
+    would (see :class:`IntraProcess`); anything else goes through DDS as always.
     """
 
-    def __init__(self, nodes):
+    def __init__(self, nodes, intra_process=False):
         self.nodes = nodes
         self.context = nodes[0].context
+        self.local = IntraProcess() if intra_process else None
         self._build()
+
+    def _count(self):
+        return sum(len(n._subscriptions) + len(n._publishers) for n in self.nodes)
 
     def _build(self):
         from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
         self.subs = [s for n in self.nodes for s in n.subscriptions]
         self.by_pointer = {s.handle.pointer: s for s in self.subs}
-        self.wait_set = _rclpy.WaitSet(len(self.subs), 0, 0, 0, 0, 0, self.context.handle)
+        guards = 0
+        if self.local is not None:
+            self.local.build(self.nodes, self.context)
+            guards = 1
+        self.wait_set = _rclpy.WaitSet(len(self.subs), guards, 0, 0, 0, 0, self.context.handle)
+        self._entities = self._count()
+        self._next_check = time.monotonic() + SERVICE_PERIOD
+        self._next_dds = 0.0
 
     def spin_once(self, timeout_sec):
-        """Wait up to `timeout_sec` [s]; run the callback of every subscription with a message."""
-        if sum(1 for n in self.nodes for _ in n.subscriptions) != len(self.subs):
-            self._build()  # a subscription was added or removed
+        """Run the callbacks of the messages handed over in-process so far, then wait up to
+        `timeout_sec` [s] (not at all if more were handed over meanwhile) and run the callback
+        of every subscription with a message."""
+        now = time.monotonic()
+        if now >= self._next_check:   # a subscription or publisher was added or removed?
+            self._next_check = now + SERVICE_PERIOD
+            if self._count() != self._entities:
+                self._build()
+        if self.local is not None and self.local.deliver():
+            # More may be queued by now; a DDS wait costs about as much as a hop in-process
+            # (tens of microseconds even when nothing is ready), so look at DDS only now and
+            # then while messages keep coming in-process.
+            if self.local.queue and now < self._next_dds:
+                return
+            timeout_sec = 0.0
+        self._next_dds = now + DDS_POLL_PERIOD
         if not self.subs:                # nothing to wait on (a node with only timers)
             time.sleep(timeout_sec)
             return
@@ -99,6 +161,8 @@ class SubscriptionLoop:
         ws.clear_entities()
         for sub in self.subs:
             ws.add_subscription(sub.handle)
+        if self.local is not None:
+            ws.add_guard_condition(self.local.guard)
         ws.wait(int(timeout_sec * 1e9))
         for pointer in ws.get_ready_entities('subscription'):
             sub = self.by_pointer.get(pointer)
@@ -108,6 +172,88 @@ class SubscriptionLoop:
                 info = sub.handle.take_message(sub.msg_type, sub.raw)
             if info is not None:
                 sub.callback(info[0])
+
+
+class IntraProcess:
+    """Messages between nodes of one process without DDS, where nothing outside listens.
+
+    Each volatile publisher of the nodes is wrapped: when every subscription matched on its
+    topic is one of the nodes' own (``get_subscription_count()`` is the number of local
+    subscriptions on that topic), ``publish(msg)`` queues `msg` for those subscriptions instead
+    of serialising it through DDS, and :meth:`deliver` runs their callbacks from the spin loop,
+    in publish order. With any subscriber elsewhere (a probe, a recorder, a node in another
+    process) the message goes through DDS to everyone, local subscriptions included, as it
+    always did. Latched (transient local) topics always go through DDS. Each subscription keeps
+    at most its QoS depth of queued messages (the oldest are dropped, as KEEP_LAST does).
+    Thread-safe: a publish from another thread (the free-running hardware loop) wakes the spin
+    loop through a guard condition.
+    """
+
+    def __init__(self):
+        import collections
+        self.queue = collections.deque()   # [subscription, message] in publish order
+        self.pending = collections.Counter()   # queued messages per subscription
+        self.lock = threading.Lock()
+        self.guard = None
+        self.by_topic = {}
+        self.loop_thread = threading.get_ident()
+
+    def build(self, nodes, context):
+        """Map topics to the nodes' subscriptions; wrap publishers not wrapped yet."""
+        from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+        from rclpy.qos import DurabilityPolicy
+        if self.guard is None:
+            self.guard = _rclpy.GuardCondition(context.handle)
+        by_topic = {}
+        for node in nodes:
+            for sub in node.subscriptions:
+                if sub.qos_profile.durability != DurabilityPolicy.TRANSIENT_LOCAL:
+                    by_topic.setdefault(sub.topic_name, []).append(sub)
+        self.by_topic = by_topic
+        for node in nodes:
+            for pub in node.publishers:
+                if (getattr(pub, '_intra_process', None) is None
+                        and pub.qos_profile.durability != DurabilityPolicy.TRANSIENT_LOCAL):
+                    pub._intra_process = pub.publish
+                    pub.publish = self._publisher(pub, pub.publish, pub.topic_name)
+
+    def _publisher(self, pub, through_dds, topic):
+        def publish(msg):
+            subs = self.by_topic.get(topic)
+            if not subs or pub.get_subscription_count() > len(subs):
+                return through_dds(msg)   # nobody here, or someone elsewhere: DDS as always
+            with self.lock:
+                for sub in subs:
+                    self.queue.append([sub, msg])
+                    self.pending[sub] += 1
+                    if self.pending[sub] > sub.qos_profile.depth:
+                        self._drop_oldest(sub)
+            if threading.get_ident() != self.loop_thread:
+                self.guard.trigger_guard_condition()
+        publish.__doc__ = pub.publish.__doc__
+        return publish
+
+    def _drop_oldest(self, sub):
+        for entry in self.queue:
+            if entry[0] is sub and entry[1] is not None:
+                entry[1] = None
+                self.pending[sub] -= 1
+                return
+
+    def deliver(self):
+        """Run the callbacks of the messages queued before this call; True if any ran."""
+        with self.lock:
+            n = len(self.queue)
+        ran = False
+        for _ in range(n):
+            with self.lock:
+                sub, msg = self.queue.popleft()
+                if msg is not None:
+                    self.pending[sub] -= 1
+            if msg is not None:
+                sub.callback(msg)
+                ran = True
+        return ran
 
 
 STOP = threading.Event()
