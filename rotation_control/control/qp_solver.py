@@ -38,7 +38,8 @@ class ProxQpSolver:
         eps_abs: absolute tolerance on primal and dual residuals. 1e-9 rather than 1e-6: near 1e-6
             the number of iterations, and so the solution's 7th digit, depends on where
             ProxSuite's buffers land in memory, which makes closed-loop runs differ from process
-            to process; warm-started, the tighter tolerance costs no measurable time.
+            to process. It costs warm-started solves on a roll 8 iterations instead of 5 (median),
+            0.60 ms instead of 0.48.
         max_iter: iteration cap per solve.
     """
 
