@@ -74,7 +74,7 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
     return code
 
 
-SERVICE_PERIOD = 0.02  # s, between executor passes for services and timers
+SERVICE_PERIOD = 0.05  # s, between executor passes for services and timers
 DDS_POLL_PERIOD = 0.002  # s, longest time without a look at DDS while in-process messages flow
 
 
