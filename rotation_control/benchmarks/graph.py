@@ -9,8 +9,13 @@ hardware node itself and written to its statistics file at exit:
 * the same composed in one process (``composed:=true``: hardware, estimator, supervisor,
   controller and behavior manager; per-tick messages handed over in-process);
 * free-running at 200 Hz: the deadline-miss rate of the fixed-rate loop, and how often the
-  controller's command was fresh enough to apply (else the safe command); with the whole graph,
-  with the hardware node alone, and with the whole graph and the loop thread at SCHED_FIFO.
+  controller's command was fresh enough to apply (else the safe command); with the whole graph
+  (one process per node, and composed in one process), with the hardware node alone, and with
+  the whole graph and the loop thread at SCHED_FIFO.
+
+``ROTATION_CONTROL_EXECUTOR`` and ``ROTATION_CONTROL_INTRA_PROCESS`` (see
+:mod:`rotation_control.nodes.runtime`) reach the nodes, to compare executors; the figures name
+the ones used.
 
 Targets: lockstep >= 5x real time at 60 Hz; fewer than 0.5 % missed deadlines at 200 Hz.
 """
@@ -179,6 +184,7 @@ def _lockstep_figures(stats):
 def run(args):
     """Run the three graphs; return their figures and whether the targets are met."""
     domain = args.domain if args.domain is not None else 1 + os.getpid() % 100
+    load_before = os.getloadavg()[0]   # the machine before our runs (they load it themselves)
     common = {'behavior': args.behavior, 'command_timeout': '0.25'}
     separate = _run_graph({**common, 'control_rate': '60'}, args.duration,
                           args.startup_timeout, domain)
@@ -186,6 +192,8 @@ def run(args):
                           args.startup_timeout, domain)
     free = _run_graph({**common, 'control_rate': '200', 'lockstep': 'false'}, args.duration,
                       args.startup_timeout, domain)
+    free_composed = _run_graph({**common, 'control_rate': '200', 'lockstep': 'false',
+                                'composed': 'true'}, args.duration, args.startup_timeout, domain)
     staged = _run_graph({**common, 'control_rate': '60'}, args.duration, args.startup_timeout,
                         domain, probe=True)
     alone = _run_graph({**common, 'control_rate': '200', 'lockstep': 'false'}, args.duration,
@@ -194,26 +202,34 @@ def run(args):
                            'realtime_priority': str(args.realtime_priority)}, args.duration,
                           args.startup_timeout, domain)
     free_figures = _free_figures(free)
+    free_composed_figures = _free_figures(free_composed)
+    realtime_figures = _free_figures(realtime)
     alone_figures = _free_figures(alone)
     lockstep = _lockstep_figures(separate)
     lockstep_composed = _lockstep_figures(composed)
     best = max(lockstep['real_time_factor'], lockstep_composed['real_time_factor'])
+    from rotation_control.nodes.runtime import executor_kind, intra_process
     return {
         'behavior': args.behavior,
         'cpu_count': os.cpu_count(),
+        'load_average_1min_before': load_before,
         'load_average_1min': os.getloadavg()[0],
+        'executor': executor_kind(),
+        'intra_process': intra_process(),
         'lockstep_60hz': lockstep,
         'lockstep_60hz_composed': lockstep_composed,
         'lockstep_60hz_stages_seen_by_a_probe': staged['stages'],
         'free_running_200hz': free_figures,
+        'free_running_200hz_composed': free_composed_figures,
         'free_running_200hz_hardware_alone': alone_figures,
-        f'free_running_200hz_sched_fifo_{args.realtime_priority}': _free_figures(realtime),
+        f'free_running_200hz_sched_fifo_{args.realtime_priority}': realtime_figures,
         'targets': {
             'lockstep_real_time_factor': LOCKSTEP_TARGET,
             'lockstep_met': best >= LOCKSTEP_TARGET,
             'deadline_miss_rate': MISS_RATE_TARGET,
             'deadline_met': min(free_figures['deadline_miss_rate'],
-                                _free_figures(realtime)['deadline_miss_rate']) < MISS_RATE_TARGET,
+                                free_composed_figures['deadline_miss_rate'],
+                                realtime_figures['deadline_miss_rate']) < MISS_RATE_TARGET,
         },
     }
 
