@@ -1,0 +1,85 @@
+"""The spin loop of composed nodes: in-process hand-over where nothing outside listens, DDS
+otherwise. Nodes in this test process on real DDS (loopback, a domain of its own)."""
+import time
+
+import pytest
+
+from test_graph_support import next_domain, wait_for
+
+
+@pytest.fixture
+def context():
+    import rclpy
+    from rclpy.context import Context
+    ctx = Context()
+    rclpy.init(context=ctx, domain_id=next_domain())
+    yield ctx
+    ctx.try_shutdown()
+
+
+def _nodes(context):
+    """(publisher node, its String publisher on /t, subscriber node, received list)."""
+    import rclpy
+    from std_msgs.msg import String
+
+    from rotation_control.nodes import qos
+    source = rclpy.create_node('source', context=context)
+    pub = source.create_publisher(String, '/t', qos.STATE)
+    sink = rclpy.create_node('sink', context=context)
+    received = []
+    sink.create_subscription(String, '/t', received.append, qos.STATE)
+    return source, pub, sink, received
+
+
+def test_in_process_hand_over_keeps_order_and_depth(context):
+    """Published before the loop spins: the subscription gets the last `depth` (10) messages,
+    in order, the very objects published, once each (no DDS copy)."""
+    from std_msgs.msg import String
+
+    from rotation_control.nodes.runtime import SubscriptionLoop
+    source, pub, sink, received = _nodes(context)
+    loop = SubscriptionLoop([source, sink], intra_process=True)
+    wait_for(lambda: pub.get_subscription_count() == 1, 10, what='the local match')
+    sent = [String(data=str(k)) for k in range(15)]
+    for msg in sent:
+        pub.publish(msg)
+    deadline = time.monotonic() + 1.0
+    while time.monotonic() < deadline:
+        loop.spin_once(0.01)
+    assert [m.data for m in received] == [str(k) for k in range(5, 15)]
+    assert all(a is b for a, b in zip(received, sent[5:]))
+
+
+def test_a_subscriber_elsewhere_gets_every_message_through_dds(context):
+    """With a subscriber in another context (another participant) the messages go through
+    DDS: both subscriptions get each one exactly once."""
+    import rclpy
+    from rclpy.context import Context
+    from std_msgs.msg import String
+
+    from rotation_control.nodes import qos
+    from rotation_control.nodes.runtime import SubscriptionLoop
+    source, pub, sink, received = _nodes(context)
+    other = Context()
+    rclpy.init(context=other, domain_id=context.get_domain_id())
+    try:
+        outside = rclpy.create_node('outside', context=other)
+        seen = []
+        outside.create_subscription(String, '/t', seen.append, qos.STATE)
+        loop = SubscriptionLoop([source, sink], intra_process=True)
+        outside_loop = SubscriptionLoop([outside])
+        wait_for(lambda: pub.get_subscription_count() == 2, 20, what='both subscribers matched')
+        for k in range(5):
+            pub.publish(String(data=str(k)))
+            deadline = time.monotonic() + 2.0
+            while (len(received) <= k or len(seen) <= k) and time.monotonic() < deadline:
+                loop.spin_once(0.01)
+                outside_loop.spin_once(0.01)
+        for _ in range(20):   # nothing more arrives (no second copy)
+            loop.spin_once(0.01)
+            outside_loop.spin_once(0.01)
+        assert [m.data for m in received] == [str(k) for k in range(5)]
+        assert [m.data for m in seen] == [str(k) for k in range(5)]
+        outside.destroy_node()
+    finally:
+        other.try_shutdown()
