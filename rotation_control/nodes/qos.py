@@ -7,6 +7,8 @@
   matches a reliable publisher).
 * ``DIAGNOSTICS``: ``/diagnostics`` as ``diagnostic_updater`` publishes it (reliable, depth 10).
 """
+import time
+
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 STATE = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,
@@ -35,11 +37,26 @@ def quiet_publisher():
     return PublisherEventCallbacks(use_default_callbacks=False)
 
 
+COUNT_PERIOD = 0.05  # s, a publisher's subscriber count is asked of DDS at most this often
+
+
+def subscription_count(publisher):
+    """``publisher.get_subscription_count()``, asked of DDS at most every COUNT_PERIOD (a call
+    per message per tick adds up; a new subscriber is noticed within 50 ms, well within the
+    time discovery takes anyway)."""
+    now = time.monotonic()
+    cached = getattr(publisher, '_count_cache', None)
+    if cached is None or now >= cached[1]:
+        cached = (publisher.get_subscription_count(), now + COUNT_PERIOD)
+        publisher._count_cache = cached
+    return cached[0]
+
+
 def publish_if_heard(publisher, make_message):
     """Publish ``make_message()`` only when someone subscribes: observer topics (indices,
     contacts, the IMU in ground-truth runs) then cost nothing per tick. Returns the message or
     None."""
-    if publisher.get_subscription_count() == 0:
+    if subscription_count(publisher) == 0:
         return None
     msg = make_message()
     publisher.publish(msg)

@@ -218,9 +218,11 @@ class IntraProcess:
                     pub.publish = self._publisher(pub, pub.publish, pub.topic_name)
 
     def _publisher(self, pub, through_dds, topic):
+        from rotation_control.nodes import qos
+
         def publish(msg):
             subs = self.by_topic.get(topic)
-            if not subs or pub.get_subscription_count() > len(subs):
+            if not subs or qos.subscription_count(pub) > len(subs):
                 return through_dds(msg)   # nobody here, or someone elsewhere: DDS as always
             with self.lock:
                 for sub in subs:
