@@ -22,7 +22,9 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
     `subscriptions_first`: serve the nodes' subscriptions from one reusable wait set
     (:class:`SubscriptionLoop`) and everything else (services, timers) through the executor
     every SERVICE_PERIOD. For nodes driven by per-tick messages only, this removes most of the
-    executor's per-message overhead.
+    executor's per-message overhead; several nodes so run also hand their messages over
+    in-process (:class:`IntraProcess`, unless :func:`intra_process` says no). How nodes spin
+    can be switched for comparison (:func:`executor_kind`).
     """
     import signal
 
@@ -107,7 +109,8 @@ class SubscriptionLoop:
 
     rclpy's executor rebuilds its wait set from every entity (services, events, guard
     conditions) on each wake; a node that only reacts to per-tick messages pays that for each
-    message. Subscriptions created after construction are picked up on the next call.
+    message. Subscriptions (and publishers) created after construction are picked up within
+    SERVICE_PERIOD.
 
     `intra_process` (nodes composed in one process): a message published on a volatile topic
     that only subscriptions of these nodes listen to is handed to them directly, in publish
