@@ -143,3 +143,27 @@ def test_shm_cleaner_removes_only_unheld_new_files(tmp_path):
     assert set(removed) == {'fastdds_dead', 'fastdds_dead_el', 'fastdds_port9',
                             'sem.fastdds_port9_mutex'}
     assert (tmp_path / 'fastdds_live').exists() and (tmp_path / 'fastdds_old').exists()
+
+
+def test_touching_set_is_that_of_each_geometry_lowest_point(robot):
+    """The supervisor's touching test for behaviors without a QP (all corners at once) names
+    the same geometry as ContactGeometry.lowest_point, pose by pose."""
+    import pinocchio as pin
+
+    from rotation_control.behaviors import make_behavior
+    from rotation_control.nodes.behavior_steps import BehaviorStep
+    step = BehaviorStep(make_behavior('hold', robot))
+    rng = np.random.default_rng(3)
+    q0 = robot.standing_configuration('crouch', 0.01)
+    for _ in range(200):
+        q = q0.copy()
+        q[7:] += rng.normal(0, 0.5, robot.na)
+        q[2] += rng.normal(0, 0.1)
+        quat = rng.normal(size=4)
+        q[3:7] = quat / np.linalg.norm(quat)
+        for height in (0.005, 0.1, 0.25):
+            step.touch_height = height
+            pin.forwardKinematics(robot.model, robot.data, q)
+            expected = [c.name for c in robot.contacts if not c.is_head
+                        and c.lowest_point(robot.data.oMi[c.joint_id])[2] < height]
+            assert step._touching(q) == expected
