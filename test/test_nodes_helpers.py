@@ -167,3 +167,29 @@ def test_touching_set_is_that_of_each_geometry_lowest_point(robot):
             expected = [c.name for c in robot.contacts if not c.is_head
                         and c.lowest_point(robot.data.oMi[c.joint_id])[2] < height]
             assert step._touching(q) == expected
+
+
+def test_sim_plant_imu_from_the_base_velocity_before_each_step(robot):
+    """SimPlant's specific force is (R v_now - R v_before_step) / dt - g in the base frame, the
+    velocity before the step taken from the reading when there was one, else from the
+    simulator, and the contact forces are left out only when asked."""
+    from rotation_control.behaviors import make_behavior
+    from rotation_control.nodes.plants import SimPlant
+    from rotation_control.sim import make_backend
+    dt = 1 / 60
+    plant = SimPlant(robot, make_backend('mujoco', robot, control_dt=dt))
+    plant.reset(*make_behavior('hold', robot).initial_state())
+    tau = np.zeros(robot.na)
+    for k in range(12):
+        state = plant.backend.state()
+        before = cv.quat_to_matrix(state.q[3:7]) @ state.v[:3]
+        if k % 3:                       # some ticks read first, some step straight away
+            with_contacts = k % 2 == 0
+            assert (plant.reading(contacts=with_contacts).contacts is None) != with_contacts
+        plant.step(tau)
+        s = plant.backend.state()
+        R = cv.quat_to_matrix(s.q[3:7])
+        expected = R.T @ ((R @ s.v[:3] - before) / dt - robot.gravity)
+        if k % 4:                       # (else the next step has no reading to start from)
+            np.testing.assert_array_equal(plant.reading().imu[2], expected)
+    plant.close()
