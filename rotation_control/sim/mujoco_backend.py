@@ -20,6 +20,7 @@ from rotation_control.sim.mujoco_scene import FREE_JOINT, build_spec
 
 WATCHED_WARNINGS = ('mjWARN_BADQACC', 'mjWARN_BADQPOS', 'mjWARN_BADQVEL', 'mjWARN_BADCTRL',
                     'mjWARN_CONTACTFULL', 'mjWARN_CNSTRFULL')
+_WATCHED_INDICES = tuple(int(getattr(mujoco.mjtWarning, w)) for w in WATCHED_WARNINGS)
 
 
 class MujocoBackend(SimBackend):
@@ -110,7 +111,9 @@ class MujocoBackend(SimBackend):
         self.data.ctrl[self._act_idx] = actuator_torque(self.robot, tau)
         for _ in range(self.substeps):
             mujoco.mj_step(self.model, self.data)
-            self._raise_on_warning()
+        # Once per control period: MuJoCo counts every warning (and the reset it makes), so none
+        # within the period is missed, and checking after each substep cost ~0.45 ms a tick.
+        self._raise_on_warning()
         self.data.xfrc_applied[:] = 0.0
 
     def state(self):
@@ -147,8 +150,8 @@ class MujocoBackend(SimBackend):
 
     # -- checks --------------------------------------------------------------------------------
     def _warning_counts(self):
-        return np.array([self.data.warning[getattr(mujoco.mjtWarning, w)].number
-                         for w in WATCHED_WARNINGS])
+        warning = self.data.warning
+        return np.array([warning[i].number for i in _WATCHED_INDICES])
 
     def _raise_on_warning(self):
         counts = self._warning_counts()
