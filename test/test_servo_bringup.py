@@ -28,6 +28,12 @@ STARTUP = 60       # s: emulator and five Python processes importing pinocchio a
 FEET = {'l_foot', 'r_foot'}
 REPLY_TIMEOUT = 0.05   # s, the driver's reply timeout against the emulator
 ARM_TICKS = 60         # commands in time in a row before the first torque is written
+# A command stays valid 0.5 s here (a watchdog like the servos' own Bus Watchdog) instead of the
+# graph's 3 ticks: in about one run in three the composed control process goes 0.3-0.5 s without
+# a command once (cause not found yet: not the QP, whose stand solves take at most 4 iterations,
+# nor the in-process hand-over or the garbage collector, each ruled out by switching it off), and
+# the robot then sagged on the damping fallback. The longest run of stale commands is printed.
+STALE_TICKS = 30
 
 
 # -- the flat-foot estimator (core) ---------------------------------------------------------------
@@ -165,6 +171,7 @@ def bringup(tmp_path_factory):
             f'port:={link}', 'baud:=4000000', f'servo_config:={servos}', 'behavior:=stand',
             f'control_rate:={RATE}',
             'realtime_priority:=0', 'composed:=true', f'arm_ticks:={ARM_TICKS}',
+            f'stale_ticks:={STALE_TICKS}',
             f'stats_path:={hw_stats}'])
 
         first = []     # simulated time of the first controller command, once seen

@@ -16,6 +16,7 @@ arguments:
   realtime_priority: {default: 50, description: 'bus loop SCHED_FIFO priority (0: off)'}
   stats_path: {default: '', description: 'hardware tick statistics (JSON) written at exit'}
   arm_ticks: {default: 60, description: 'commands in time in a row before torques are written'}
+  stale_ticks: {default: 3, description: 'ticks a command stays valid before the safe command'}
   composed: {default: true, description: 'estimator, supervisor, controller in one process'}
 
 nodes:
@@ -27,7 +28,7 @@ nodes:
     baudrate: ${baud}        # bit/s
     configure_attempts: 2    # bring-ups tried before configure fails
     control_rate: ${control_rate}         # Hz
-    stale_ticks: 3           # ticks a command stays valid before the safe command
+    stale_ticks: ${stale_ticks}  # ticks a command stays valid before the safe command
     arm_ticks: ${arm_ticks}  # commands in time in a row before the first is written
     safe_damping: 0.5        # N·m·s/rad
     realtime_priority: ${realtime_priority}  # SCHED_FIFO for the bus loop (CAP_SYS_NICE or rtprio)
