@@ -30,9 +30,10 @@ REPLY_TIMEOUT = 0.05   # s, the driver's reply timeout against the emulator
 ARM_TICKS = 60         # commands in time in a row before the first torque is written
 # A command stays valid 0.5 s here (a watchdog like the servos' own Bus Watchdog) instead of the
 # graph's 3 ticks: in about one run in three the composed control process goes 0.3-0.5 s without
-# a command once (cause not found yet: not the QP, whose stand solves take at most 4 iterations,
-# nor the in-process hand-over or the garbage collector, each ruled out by switching it off), and
-# the robot then sagged on the damping fallback. The longest run of stale commands is printed.
+# a command once (cause not found yet: not the QP, whose stand solves take at most 4 iterations;
+# it still happened with the in-process hand-over off and with the garbage collector's heap frozen
+# after start-up), and the robot then sagged on the damping fallback. The stale-command ages are
+# printed (command_age_k: ticks served by a command k ticks old).
 STALE_TICKS = 30
 
 
