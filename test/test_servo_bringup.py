@@ -32,7 +32,8 @@ ARM_TICKS = 60         # commands in time in a row before the first torque is wr
 # graph's 3 ticks: in about one run in three the composed control process goes 0.3-0.5 s without
 # a command once (cause not found yet: not the QP, whose stand solves take at most 4 iterations;
 # it still happened with the in-process hand-over off and with the garbage collector's heap frozen
-# after start-up), and the robot then sagged on the damping fallback. The stale-command ages are
+# after start-up; it did not happen in 4 runs with composed:=false, so it is in how the composed
+# process spins its three nodes), and the robot then sagged on the damping fallback. The stale-command ages are
 # printed (command_age_k: ticks served by a command k ticks old).
 STALE_TICKS = 30
 
