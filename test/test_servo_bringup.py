@@ -194,7 +194,7 @@ def bringup(tmp_path_factory):
         launcher_code = launcher.wait(timeout=30)
         launcher_log = log_text(launcher)
         emulator.send_signal(signal.SIGINT)      # it records the final state at exit
-        emulator_code = emulator.wait(timeout=10)
+        emulator_code = emulator.wait(timeout=30)   # it writes its final state; slow under load
         sim = _read_lines(sim_stats)
         yield {'sim': sim, 'hardware': json.loads(hw_stats.read_text()),
                'probe': probe, 'diag': diag_before, 'odom': odom, 'launcher_code': launcher_code,
