@@ -76,7 +76,13 @@ def parse_fault(spec):
 
 
 def run(args):
-    """Serve until Ctrl-C (or --duration); return the exit code (0 after Ctrl-C too)."""
+    """Serve until Ctrl-C (or --duration); return the exit code (0 after Ctrl-C too).
+
+    SIGUSR1 prints every thread's stack to stderr (faulthandler): how to see where a hung
+    emulator is stuck."""
+    import faulthandler
+    import signal
+    faulthandler.register(signal.SIGUSR1, all_threads=True)
     faults = [parse_fault(spec) for spec in args.fault]
     config = load_bus_config(args.config)
     physics = make_physics(args.physics, config.joint_names, args.control_dt, pose=args.pose)
