@@ -198,9 +198,9 @@ def bringup(tmp_path_factory):
         try:
             emulator_code = emulator.wait(timeout=15)
         except subprocess.TimeoutExpired:
-            # Seen in 2 of 5 CI runs, never locally: the emulator hangs at exit (cause unknown).
-            # Dump its threads' stacks into its log for the next look, then kill it; the tests
-            # that need its exit say so instead of every test erroring in this fixture.
+            # Seen in CI before the emulator reset SIGINT at start (it inherited it ignored or
+            # blocked). Should it come back: dump its threads' stacks into its log, kill it, and
+            # let the test that needs its exit say so instead of every test erroring here.
             emulator.send_signal(signal.SIGUSR1)
             time.sleep(1.0)
             emulator_code = None
@@ -314,7 +314,7 @@ def test_sigint_shuts_everything_down_with_torque_off(bringup, robot):
     assert bringup['launcher_code'] == 0, bringup['launcher_log'][-3000:]
     assert 'every process exited cleanly' in bringup['launcher_log']
     if bringup['emulator_code'] is None:
-        pytest.skip('the emulator hung at exit (known, cause unknown); its thread stacks: '
+        pytest.fail('the emulator hung at exit; its thread stacks: '
                     + bringup['emulator_log'][-3000:])
     final = bringup['sim'][-1]                  # the emulator's record at its exit
     assert final['torque_on'] == 0

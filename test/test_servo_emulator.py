@@ -244,3 +244,35 @@ def test_old_firmware_ignores_fast_sync_read(tmp_path):
         assert group.fastSyncRead() == sdk.COMM_RX_TIMEOUT
         assert group.txRxPacket() == sdk.COMM_SUCCESS
         port.closePort()
+
+
+@pytest.mark.parametrize('inherited', ['ignored', 'blocked'])
+def test_sigint_stops_the_emulator_whatever_its_parent_left(tmp_path, inherited):
+    """A child inherits ignored and blocked signals: an emulator started with SIGINT so used to
+    hang at the end of the bring-up test. It stops on SIGINT either way."""
+    import signal
+    import subprocess
+    import sys
+
+    def preexec():
+        if inherited == 'ignored':
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
+        else:
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+
+    log = open(tmp_path / 'emulator.log', 'wb')
+    proc = subprocess.Popen([sys.executable, '-m', 'rotation_control.cli', 'servo-emulator',
+                             '--link', str(tmp_path / 'ttyDXL')], stdout=log,
+                            stderr=subprocess.STDOUT, preexec_fn=preexec)
+    try:
+        deadline = time.monotonic() + 30
+        while 'Ctrl-C to stop' not in (tmp_path / 'emulator.log').read_text():
+            assert proc.poll() is None and time.monotonic() < deadline
+            time.sleep(0.1)
+        proc.send_signal(signal.SIGINT)
+        assert proc.wait(timeout=10) == 0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        log.close()
+    assert 'served' in (tmp_path / 'emulator.log').read_text()

@@ -78,11 +78,20 @@ def parse_fault(spec):
 def run(args):
     """Serve until Ctrl-C (or --duration); return the exit code (0 after Ctrl-C too).
 
-    SIGUSR1 prints every thread's stack to stderr (faulthandler): how to see where a hung
-    emulator is stuck."""
+    SIGINT and SIGTERM stop it even when its parent left them ignored or blocked (a child
+    inherits both; the bring-up test's emulator once hung at exit so). SIGUSR1 prints every
+    thread's stack to stderr (faulthandler), where stderr is a file.
+    """
     import faulthandler
+    import io
     import signal
-    faulthandler.register(signal.SIGUSR1, all_threads=True)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
+    try:
+        faulthandler.register(signal.SIGUSR1, all_threads=True)
+    except (AttributeError, ValueError, io.UnsupportedOperation):   # stderr is not a file
+        pass
     faults = [parse_fault(spec) for spec in args.fault]
     config = load_bus_config(args.config)
     physics = make_physics(args.physics, config.joint_names, args.control_dt, pose=args.pose)
