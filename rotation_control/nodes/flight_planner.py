@@ -31,7 +31,6 @@ import time
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseArray
 from nav_msgs.msg import Odometry, Path
-from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from std_msgs.msg import String
@@ -71,8 +70,7 @@ class FlightPlanner(Node):
 
     def __init__(self, **kwargs):
         super().__init__('flight_planner', **kwargs)
-        self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
-        self.add_on_set_parameters_callback(self._validate)
+        self.p = Parameters(self, PARAMETERS, check=_check)   # self.p(name): floats as floats
         self.target_pub = self.create_publisher(Odometry, '/flight_plan/centroidal_target',
                                                 qos.STATE, event_callbacks=qos.quiet_publisher())
         self.path_pub = self.create_publisher(Path, '/flight_plan/path', qos.LATCHED)
@@ -86,13 +84,6 @@ class FlightPlanner(Node):
         self.plans = 0
         self.published = 0
         self.plan()
-
-    def _validate(self, params):
-        for param in params:
-            problem = _check(param.name, param.value)
-            if problem:
-                return SetParametersResult(successful=False, reason=problem)
-        return SetParametersResult(successful=True)
 
     def _replan_interface(self):
         try:

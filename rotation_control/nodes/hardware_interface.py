@@ -22,7 +22,6 @@ import threading
 import time
 
 import numpy as np
-from rcl_interfaces.msg import SetParametersResult
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 from rosgraph_msgs.msg import Clock
@@ -67,8 +66,7 @@ class HardwareInterface(LifecycleNode):
 
     def __init__(self, **kwargs):
         super().__init__('hardware_interface', **kwargs)
-        self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
-        self.add_on_set_parameters_callback(self._validate)
+        self.p = Parameters(self, PARAMETERS, check=_check)   # self.p(name): floats as floats
         self._validate_all()
         self.group = MutuallyExclusiveCallbackGroup()
         self.robot = self.plant = None
@@ -85,13 +83,6 @@ class HardwareInterface(LifecycleNode):
         self._timeout_timer = self._diag_timer = None
 
     # -- parameters ----------------------------------------------------------------------------
-    def _validate(self, params):
-        for param in params:
-            problem = _check(param.name, param.value)
-            if problem:
-                return SetParametersResult(successful=False, reason=problem)
-        return SetParametersResult(successful=True)
-
     def _validate_all(self):
         for name in PARAMETERS:
             problem = _check(name, self.p(name))

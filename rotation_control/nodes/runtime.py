@@ -293,12 +293,14 @@ class Parameters:
     always read as a float. Its value must then be a number (not a bool, not a string), which
     a set-parameters callback checks, since the static type check is off for it. Reading is a
     dictionary look-up: the values are cached and refreshed after every accepted change, so
-    reading a parameter each tick costs nothing.
+    reading a parameter each tick costs nothing. `check(name, value)`, if given, refuses a
+    change it returns a reason for.
     """
 
-    def __init__(self, node, table):
+    def __init__(self, node, table, check=None):
         from rcl_interfaces.msg import ParameterDescriptor
         self.node = node
+        self.check = check   # check(name, value) -> None or why the value is refused
         self.floats = {n for n, (default, _) in table.items() if isinstance(default, float)}
         node.add_on_set_parameters_callback(self._check_numbers)
         for name, (default, text) in table.items():
@@ -329,6 +331,9 @@ class Parameters:
                 return SetParametersResult(successful=False,
                                            reason=f'{param.name} must be a number, '
                                                   f'got {param.value!r}')
+            problem = self.check and self.check(param.name, param.value)
+            if problem:
+                return SetParametersResult(successful=False, reason=problem)
         return SetParametersResult(successful=True)
 
     def _refresh(self, params):
