@@ -251,19 +251,31 @@ def test_estimator_from_imu_and_legs_tracks_ground_truth(tmp_path):
     probe = Probe(domain, {'odom': (Odometry, '/odom', qos.STATE),
                            'truth': (Odometry, '/ground_truth/odom', qos.STATE)})
     try:
-        wait_for(lambda: probe.latest('odom') and stamp_of(probe.latest('odom')) > 3 * 10 ** 9,
-                 STARTUP, what='3 s of estimated odometry')
+        # the graph may be seconds into the run before the probe is matched: count what it got
+        SETTLED = 3 * 10 ** 9   # ns of sim time
+
+        def pairs():
+            truth = {stamp_of(m) for _, m in probe.get('truth')}
+            return sum(stamp_of(m) >= SETTLED and stamp_of(m) in truth
+                       for _, m in probe.get('odom'))
+
+        wait_for(lambda: pairs() >= 30, STARTUP,
+                 what='30 ticks after 3 s with both estimate and truth')
         truth = {stamp_of(m): m for _, m in probe.get('truth')}
         errors = []
-        for _, m in probe.get('odom')[-60:]:
+        # every estimate after 3 s that has its tick's truth
+        for _, m in probe.get('odom'):
+            if stamp_of(m) < SETTLED:
+                continue
             t = truth.get(stamp_of(m))
             if t is None:
                 continue
             a, b = m.pose.pose.position, t.pose.pose.position
             errors.append([a.x - b.x, a.y - b.y, a.z - b.z])
         errors = np.abs(np.array(errors))
-        print(f'estimator error over the last second: max |dx, dy, dz| = {errors.max(0)} m')
-        assert len(errors) > 10
+        print(f'estimator error after 3 s, {len(errors)} ticks: max |dx, dy, dz| = '
+              f'{errors.max(0)} m')
+        assert len(errors) >= 30
         assert errors[:, 2].max() < 0.01
         assert errors[:, :2].max() < 0.03
     finally:
