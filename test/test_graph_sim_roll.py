@@ -87,14 +87,13 @@ def test_clock_and_joint_states_rates(graph):
     assert description is not None and '<robot name="rc_humanoid">' in description.data
 
 
-def test_graph_reproduces_the_in_process_runner(graph):
-    """Two paths, one answer: base position after N lockstep ticks equals the Runner's."""
+def assert_odom_matches_the_runner(odom):
+    """/odom (stamp -> msg) of a `hold` graph: its base position two ticks before the newest
+    equals the in-process Runner's after as many ticks, to 1e-9 m."""
     from rotation_control.behaviors import make_behavior
     from rotation_control.model import RobotModel
     from rotation_control.runner import Runner
     from rotation_control.sim import make_backend
-    _, _, probe = graph
-    odom = {stamp_of(m): m for _, m in probe.get('odom')}
     tick = max(odom) // TICK_NS - 2
     robot = RobotModel.load()
     runner = Runner(robot, make_backend('mujoco', robot, control_dt=1 / 60),
@@ -105,6 +104,12 @@ def test_graph_reproduces_the_in_process_runner(graph):
     msg = odom[min(odom, key=lambda s: abs(s - tick * TICK_NS))]
     p = msg.pose.pose.position
     np.testing.assert_allclose([p.x, p.y, p.z], runner.backend.state().q[:3], atol=1e-9)
+
+
+def test_graph_reproduces_the_in_process_runner(graph):
+    """Two paths, one answer: base position after N lockstep ticks equals the Runner's."""
+    _, _, probe = graph
+    assert_odom_matches_the_runner({stamp_of(m): m for _, m in probe.get('odom')})
 
 
 def test_controller_killed_safe_command_then_resume(graph):
@@ -159,10 +164,6 @@ def test_composed_graph_in_one_process_reproduces_the_in_process_runner(tmp_path
     process, messages handed over in-process where nothing else listens (this probe listens
     to /odom and /active_contacts, which then go through DDS); lockstep ticks every 1/60 s, the
     same base position as the Runner's, and a clean exit on SIGINT."""
-    from rotation_control.behaviors import make_behavior
-    from rotation_control.model import RobotModel
-    from rotation_control.runner import Runner
-    from rotation_control.sim import make_backend
     domain = next_domain()
     procs = Processes(domain, tmp_path)
     launcher = launch(procs, 'composed:=true', 'command_timeout:=0.5')
@@ -174,16 +175,7 @@ def test_composed_graph_in_one_process_reproduces_the_in_process_runner(tmp_path
         odom = {stamp_of(m): m for _, m in probe.get('odom')}
         steps = np.diff(sorted(odom))
         assert np.all(np.abs(steps - TICK_NS) <= 1), 'a tick skipped'
-        tick = max(odom) // TICK_NS - 2
-        robot = RobotModel.load()
-        runner = Runner(robot, make_backend('mujoco', robot, control_dt=1 / 60),
-                        make_behavior('hold', robot))
-        runner.reset()
-        for _ in range(tick):
-            runner.tick()
-        msg = odom[min(odom, key=lambda s: abs(s - tick * TICK_NS))]
-        p = msg.pose.pose.position
-        np.testing.assert_allclose([p.x, p.y, p.z], runner.backend.state().q[:3], atol=1e-9)
+        assert_odom_matches_the_runner(odom)
         assert probe.latest('active') is not None
         values = diagnostics_values(probe.latest('diag'))
         assert values['command_source'] == 'controller' and int(values.get('timeouts', 0)) == 0

@@ -21,14 +21,11 @@ def actuator_torque(robot, tau):
     rounding makes a run reproducible: the QP's solution differs between processes in its last
     bits (ProxSuite's results depend on where its buffers sit in memory), far below one count.
     """
-    limit = robot.effort_limit
-    resolution = getattr(robot, 'torque_resolution', None)
-    if resolution is not None and np.any(resolution > 0):
-        step = np.where(resolution > 0, resolution, 1.0)
-        tau = np.where(resolution > 0, np.round(tau / step) * step, tau)
-        # whole counts within the limit
-        limit = np.where(resolution > 0, np.floor(limit / step) * step, limit)
-    return np.minimum(np.maximum(tau, -limit), limit)
+    counted = robot.torque_resolution > 0
+    step = np.where(counted, robot.torque_resolution, 1.0)
+    tau = np.where(counted, np.round(tau / step) * step, tau)
+    limit = np.where(counted, np.floor(robot.effort_limit / step) * step, robot.effort_limit)
+    return np.minimum(np.maximum(tau, -limit), limit)   # whole counts within the limit
 
 
 @dataclass(frozen=True)
