@@ -27,4 +27,7 @@ contact_margin: 0.005         # m: candidate points this close to the ground may
 supervisor:                   # Section VI inclusion test
   force_threshold: 1.0        # N
   torque_threshold: 0.1       # N·m about the CM
+eliminate_torques: true       # solve the QP over (gamma, a, lambda), tau substituted from Eq. 2's
+                              #   joint rows (same optimum, about half the solve time); false: the
+                              #   full x = (tau, gamma, a, lambda)
 fallback_damping: 0.5         # N·m·s/rad: the safe command when the QP fails

@@ -56,12 +56,80 @@ def test_a_second_solver_finds_the_same_optimum(roll_qps):
     assert worst_tau < 1e-2
 
 
+def test_the_qp_without_torques_has_the_full_qps_optimum(roll_qps):
+    """Eliminating tau through Eq. 2's joint rows changes the QP's size, not its optimum.
+
+    The full QP, x = (tau, a, gamma, lambda), solved by ProxQP, and the torque-free one solved by
+    ProxQP and by quadprog: same objective (of the full QP), same torques.
+    """
+    from rotation_control.control.torque_elimination import eliminate_torques
+    full_solver, reduced_solver, other = ProxQpSolver(), ProxQpSolver(), QpSolversSolver('quadprog')
+    worst_tau, worst_obj = 0.0, 0.0
+    for problem, _, _ in roll_qps[::3]:
+        reduced = eliminate_torques(problem)
+        assert reduced.H.shape[0] == problem.vars.n - problem.vars.na
+        assert reduced.A.shape[0] == 6   # only the floating-base rows stay equalities
+        full = full_solver.solve(problem)
+        assert full.found, full.status
+        for solver in (reduced_solver, other):
+            solution = solver.solve(reduced)
+            assert solution.found, solution.status
+            x = reduced.expand(solution.x)
+            np.testing.assert_allclose(reduced.reduce(x), solution.x)
+            worst_tau = max(worst_tau, np.abs(x[:problem.vars.na] - full.x[:problem.vars.na]).max())
+            f_full, f = problem.objective(full.x), problem.objective(x)
+            worst_obj = max(worst_obj, abs(f - f_full) / max(1.0, abs(f_full)))
+            assert max(problem.residuals(x).values()) < 1e-6
+    print(f'\nwithout vs with tau: max |dtau| {worst_tau:.2e} N m, rel. objective gap {worst_obj:.2e}')
+    assert worst_obj < 1e-6
+    assert worst_tau < 1e-3
+
+
+def test_eliminating_torques_needs_the_joint_rows_of_eq_2(roll_qps):
+    """A problem whose joint rows do not hold -I on tau is refused, not silently mis-reduced."""
+    from dataclasses import replace
+
+    from rotation_control.control.torque_elimination import eliminate_torques
+    problem = roll_qps[10][0]
+    A = problem.A.copy()
+    A[6, 0] = -2.0
+    with pytest.raises(ValueError, match='joint rows'):
+        eliminate_torques(replace(problem, A=A))
+
+
 def test_supervisor_never_offers_the_head_and_keeps_only_loaded_contacts(robot, roll_qps):
     """Pass 2 uses only non-head contacts whose pass-1 force or torque cleared a threshold."""
     head = [k for k, c in enumerate(robot.contacts) if c.is_head]
     for problem, _, out in roll_qps:
         assert not set(out.active) & set(head)
         assert set(problem.context.points.geometry) <= set(out.active)
+
+
+def test_supervisor_selection_matches_a_per_geometry_loop(robot):
+    """The vectorized inclusion test against a plain loop over geometries, points in any order."""
+    from rotation_control.control.contact_points import ContactPoints
+    from rotation_control.control.contact_supervisor import ContactSupervisor
+    rng = np.random.default_rng(3)
+    supervisor = ContactSupervisor(robot, force_threshold=1.0, torque_threshold=0.1)
+    com = np.array([0.1, 0.0, 0.3])
+    for trial in range(20):
+        n = int(rng.integers(1, 30))
+        geometry = rng.integers(0, len(robot.contacts), size=n)
+        if trial % 2:
+            geometry = np.sort(geometry)
+        positions = rng.normal(scale=0.3, size=(n, 3))
+        forces = rng.normal(scale=0.8, size=(n, 3)) * (rng.random((n, 1)) < 0.6)
+        points = ContactPoints(geometry, positions, np.broadcast_to(np.eye(3), (n, 3, 3)),
+                               np.zeros((n, 3, robot.nv)))
+        expected = []
+        for k in sorted(set(geometry.tolist())):
+            mine = geometry == k
+            force = forces[mine].sum(axis=0)
+            torque = np.cross(positions[mine] - com, forces[mine]).sum(axis=0)
+            if np.linalg.norm(force) > 1.0 or np.linalg.norm(torque) > 0.1:
+                expected.append(k)
+        assert supervisor.select(points, forces, com) == expected
+    assert supervisor.select(points.subset([]), np.zeros((0, 3)), com) == []
 
 
 def test_static_stance_torques_are_gravity_minus_contact_forces(robot):
@@ -102,7 +170,7 @@ def test_static_stance_torques_are_gravity_minus_contact_forces(robot):
 
 def test_failed_solve_falls_back_to_damping_and_reports(robot):
     """A solve that cannot converge: joint damping within limits, the problem attached, no raise."""
-    controller = WholeBodyController(robot, solver=ProxQpSolver(max_iter=1))
+    controller = WholeBodyController(robot, solver=ProxQpSolver(max_iter=0, warm_max_iter=0))
     q = robot.standing_configuration('stand')
     v = np.zeros(robot.nv)
     v[6:] = 0.3

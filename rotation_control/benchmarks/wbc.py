@@ -2,7 +2,10 @@
 
 A forward roll runs in MuJoCo; every tick is timed by stage — rotation indices, dynamics terms and
 contact points (pinocchio), QP assembly, ProxSuite solves (two supervisor passes) — and the
-pass-2 QPs are solved again by other solvers in the same process for comparison.
+pass-2 QPs are solved again by other solvers in the same process for comparison. The controller
+solves the QP with tau eliminated (control/torque_elimination.py); ``proxqp_warm_with_tau`` solves
+the same ticks' full QPs, x = (tau, gamma, a, lambda), warm-started in sequence, to show what that
+saves.
 """
 import time
 
@@ -24,6 +27,7 @@ def add_arguments(parser):
 def run(args):
     from rotation_control.behaviors import make_behavior
     from rotation_control.control.qp_solver import ProxQpSolver, ProxQpSparseSolver, QpSolversSolver
+    from rotation_control.control.torque_elimination import eliminate_torques
     from rotation_control.control.wbc_problem import build_problem
     from rotation_control.indices import centroidal_state
     from rotation_control.model import RobotModel
@@ -51,7 +55,7 @@ def run(args):
         t2 = time.perf_counter()
         problem = build_problem(ctx, controller.objectives)
         t3 = time.perf_counter()
-        first = controller.solver.solve(problem)
+        first = controller.solve_problem(problem)
         t4 = time.perf_counter()
         forces = controller.point_forces_world(ctx, first.x)
         active = controller.supervisor.select(ctx.points, forces, indices.com)
@@ -65,7 +69,7 @@ def run(args):
             ctx2 = ctx.with_points(keep)
             problem2 = build_problem(ctx2, controller.objectives)
             t6 = time.perf_counter()
-            second = controller.solver.solve(problem2)
+            second = controller.solve_problem(problem2)
             t7 = time.perf_counter()
             solves.append(t7 - t6)
         solves.append(t4 - t3)
@@ -83,6 +87,8 @@ def run(args):
                'ticks_pass2_reused_pass1': reused,
                'where_the_time_goes_median_ms': {k: summarize(v)['median_ms']
                                                  for k, v in stages.items() if k != 'tick'}}
+    # What the controller's solver got: the torque-free QPs (or the full ones, if configured so).
+    solved = [eliminate_torques(p) for p in problems] if controller.eliminate_torques else problems
     solvers = {'proxqp_warm': None, 'proxqp_cold': ProxQpSolver(),
                'proxqp_sparse': ProxQpSparseSolver()}
     for name in filter(None, args.solvers.split(',')):
@@ -92,18 +98,27 @@ def run(args):
         if solver is None:
             continue
         times = []
-        for problem in problems:
+        for problem in solved:
             if name == 'proxqp_cold':
                 solver = ProxQpSolver()  # a fresh workspace: no warm start, allocation included
             t0 = time.perf_counter()
             solver.solve(problem)
             times.append(time.perf_counter() - t0)
         per_solve[name] = times
+    if controller.eliminate_torques:
+        warm = ProxQpSolver()
+        times = []
+        for problem in problems:
+            t0 = time.perf_counter()
+            warm.solve(problem)
+            times.append(time.perf_counter() - t0)
+        per_solve['proxqp_warm_with_tau'] = times
     base = summarize(per_solve['proxqp_warm'])['median_ms']
     figures['qp_solve'] = {name: {**summarize(t), 'ratio_to_proxqp_warm':
                                   summarize(t)['median_ms'] / base}
                            for name, t in per_solve.items()}
-    figures['qp_size_median'] = {'variables': int(np.median([p.vars.n for p in problems])),
+    figures['qp_size_median'] = {'variables': int(np.median([p.H.shape[0] for p in solved])),
+                                 'variables_with_tau': int(np.median([p.vars.n for p in problems])),
                                  'contact_points': int(np.median([p.vars.npoints for p in problems]))}
     figures['targets_ms'] = {'median_tick': 1.0, 'p99_tick': 2.5}
     return figures

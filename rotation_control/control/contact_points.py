@@ -2,10 +2,11 @@
 
 A sphere contributes its lowest point, a box the corners within `margin` of the ground. Each point
 carries its world position, the contact frame (columns: tangent 1, tangent 2, normal) and the
-Jacobian of its world velocity, J_p = J_lin - [p - o]x J_ang, from the joint Jacobian expressed in
-the world-aligned frame at the joint origin o.
+Jacobian of its world velocity, J_p = J_lin - [p]x J_ang, from its joint's Jacobian in the world
+frame (pinocchio's data.J: the velocity of the point at the world origin and the angular velocity).
 """
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 import pinocchio as pin
@@ -45,6 +46,18 @@ class ContactPoints:
                              self.jacobians[keep])
 
 
+# rows 3k..3k+2 of _UNIT_CROSS @ w: e_k x w, for the unit vectors e_k
+_UNIT_CROSS = np.array([[[0, 0, 0], [0, 0, -1], [0, 1, 0]],
+                        [[0, 0, 1], [0, 0, 0], [-1, 0, 0]],
+                        [[0, -1, 0], [1, 0, 0], [0, 0, 0]]], dtype=float).reshape(9, 3)
+
+
+@lru_cache(maxsize=None)
+def _ground_frames(count):
+    """`count` copies of the flat ground's contact frame, read-only, shape (count, 3, 3)."""
+    return np.broadcast_to(GROUND_FRAME, (count, 3, 3))
+
+
 class ContactPointFinder:
     """Finds contact points of a robot's candidate geometry; per-geometry corners precomputed.
 
@@ -54,6 +67,7 @@ class ContactPointFinder:
 
     def __init__(self, robot):
         self.robot = robot
+        model = robot.model
         corners, owner, drop = [], [], []
         for k, c in enumerate(robot.contacts):
             local = c.placement.rotation @ c.corners_local().T + c.placement.translation[:, None]
@@ -67,37 +81,45 @@ class ContactPointFinder:
         # joints carrying geometry, and each corner's row among them
         self.joints, corner_joint = np.unique(self.joint_of[self.owner], return_inverse=True)
         self.corner_joint = corner_joint.ravel()
+        # support[i, :]: the velocity columns that move joint self.joints[i] (its ancestors' dofs)
+        self.support = np.zeros((len(self.joints), robot.nv))
+        for i, j in enumerate(self.joints):
+            for k in model.supports[int(j)]:
+                if k > 0:
+                    start = model.idx_vs[k]
+                    self.support[i, start:start + model.nvs[k]] = 1.0
+        self.allowed = np.zeros(len(robot.contacts), dtype=bool)
+        self._joint_ids = [int(j) for j in self.joints]
+        self.corners_h = np.vstack([self.corners.T, np.ones(len(self.corners))])  # (4, C)
+        self._corner_index = np.arange(len(self.corners))
 
     def find(self, data, candidates, margin=0.005):
         """Points of `candidates` (geometry indices) within `margin` [m] of the ground z = 0.
 
-        Needs joint placements and Jacobians in `data` (e.g. after ``pin.computeAllTerms``).
+        Needs joint placements and the joint Jacobians in `data` (``pin.computeAllTerms`` or
+        ``pin.computeJointJacobians``).
         """
-        robot = self.robot
-        placements = [data.oMi[int(j)] for j in self.joints]
-        R = np.array([m.rotation for m in placements])[self.corner_joint]      # (C, 3, 3)
-        o = np.array([m.translation for m in placements])[self.corner_joint]   # (C, 3)
-        world = (R @ self.corners[:, :, None])[:, :, 0] + o
+        oMi = data.oMi
+        placements = np.concatenate([oMi[j].homogeneous for j in self._joint_ids])  # (4 J, 4)
+        # every corner in every joint frame, then each corner's own: (J, 4, C) -> (C, 3)
+        world = (placements @ self.corners_h).reshape(len(self._joint_ids), 4, -1)
+        world = world[self.corner_joint, :3, self._corner_index]
         world[:, 2] -= self.drop
-        allowed = np.zeros(len(robot.contacts), dtype=bool)
+        allowed = self.allowed
+        allowed[:] = False
         allowed[list(candidates)] = True
         near = np.flatnonzero((world[:, 2] < margin) & allowed[self.owner])
-        joints = self.joints[self.corner_joint[near]]
-        cache = {}
-        for j in joints:
-            if j not in cache:
-                cache[j] = pin.getJointJacobian(robot.model, data, int(j),
-                                                pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        J = np.array([cache[j] for j in joints]).reshape(near.size, 6, robot.nv)
-        # v_p = v_o + w x (p - o) = v_o - (p - o) x w, column by column of the angular rows
-        r = (world[near] - o[near])[:, :, None]
-        w = J[:, 3:]
-        cross = np.stack([r[:, 1] * w[:, 2] - r[:, 2] * w[:, 1],
-                          r[:, 2] * w[:, 0] - r[:, 0] * w[:, 2],
-                          r[:, 0] * w[:, 1] - r[:, 1] * w[:, 0]], axis=1)
-        frames = np.repeat(GROUND_FRAME[None], near.size, axis=0)
-        jacobians = frames.transpose(0, 2, 1) @ (J[:, :3] - cross)  # rows into each contact frame
-        return ContactPoints(self.owner[near], world[near], frames, jacobians)
+        p = world[near]
+        # data.J: the joints' Jacobians in the world frame (velocity of the point at the world
+        # origin, and angular velocity); a point p on joint j moves with v_p = v_O - p x w over
+        # the columns that support j. p x w = sum_k p_k (e_k x w): one product for all points.
+        Jw = data.J
+        nv = Jw.shape[1]
+        e_cross_w = (_UNIT_CROSS @ Jw[3:]).reshape(3, 3 * nv)                  # (3, 3 nv)
+        jacobians = Jw[:3] - (p @ e_cross_w).reshape(-1, 3, nv)
+        jacobians *= self.support[self.corner_joint[near]][:, None, :]
+        frames = _ground_frames(near.size)
+        return ContactPoints(self.owner[near], p, frames, jacobians)
 
 
 def find_contact_points(robot, data, candidates, margin=0.005):

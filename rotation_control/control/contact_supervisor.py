@@ -39,10 +39,22 @@ class ContactSupervisor:
         Returns:
             sorted list of geometry indices above a threshold.
         """
-        K = len(self.robot.contacts)
-        owner = (np.arange(K)[:, None] == points.geometry[None, :]).astype(float)  # (K, P)
-        force = owner @ forces_world
-        torque = owner @ np.cross(points.positions - com, forces_world)
-        loaded = ((np.linalg.norm(force, axis=1) > self.force_threshold)
-                  | (np.linalg.norm(torque, axis=1) > self.torque_threshold))
-        return [int(k) for k in np.flatnonzero(loaded)]
+        if points.count == 0:
+            return []
+        geometry = points.geometry
+        order = None
+        if np.any(geometry[1:] < geometry[:-1]):   # group each geometry's points together
+            order = np.argsort(geometry, kind='stable')
+            geometry, forces_world = geometry[order], forces_world[order]
+        r = (points.positions if order is None else points.positions[order]) - com
+        f = forces_world
+        wrench = np.empty((len(f), 6))
+        wrench[:, :3] = f
+        wrench[:, 3] = r[:, 1] * f[:, 2] - r[:, 2] * f[:, 1]   # (p - c) x f about the CM
+        wrench[:, 4] = r[:, 2] * f[:, 0] - r[:, 0] * f[:, 2]
+        wrench[:, 5] = r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]
+        starts = np.flatnonzero(np.r_[True, geometry[1:] != geometry[:-1]])
+        per_geometry = np.add.reduceat(wrench, starts, axis=0) ** 2
+        loaded = ((per_geometry[:, :3].sum(axis=1) > self.force_threshold ** 2)
+                  | (per_geometry[:, 3:].sum(axis=1) > self.torque_threshold ** 2))
+        return geometry[starts[loaded]].tolist()

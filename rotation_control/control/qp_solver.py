@@ -40,17 +40,19 @@ class ProxQpSolver:
             ProxSuite's buffers land in memory, which makes closed-loop runs differ from process
             to process. It costs warm-started solves on a roll 8 iterations instead of 5 (median),
             0.60 ms instead of 0.48.
-        max_iter: iteration cap per solve.
+        max_iter: iteration cap of a solve from the equality-constrained initial guess.
+        warm_max_iter: iteration cap of a warm-started solve; one that does not converge within
+            it is solved again from the equality-constrained guess (up to `max_iter`).
     """
 
     name = 'proxqp'
 
-    def __init__(self, eps_abs=1e-9, max_iter=300):
-        self.eps_abs, self.max_iter = eps_abs, max_iter
+    def __init__(self, eps_abs=1e-9, max_iter=300, warm_max_iter=50):
+        self.eps_abs, self.max_iter, self.warm_max_iter = eps_abs, max_iter, warm_max_iter
         self._workspaces = {}
 
     def _workspace(self, problem):
-        key = (problem.vars.n, problem.A.shape[0], problem.C.shape[0])
+        key = (problem.H.shape[0], problem.A.shape[0], problem.C.shape[0])
         qp = self._workspaces.get(key)
         fresh = qp is None
         if fresh:
@@ -63,7 +65,7 @@ class ProxQpSolver:
         return qp, fresh
 
     def solve(self, problem):
-        """Solve `problem` (a WbcProblem); returns a :class:`QpSolution`."""
+        """Solve `problem` (a WbcProblem or TorqueFreeProblem); returns a :class:`QpSolution`."""
         qp, fresh = self._workspace(problem)
         args = (problem.H, problem.g, problem.A, problem.b, problem.C, _finite(problem.l),
                 _finite(problem.u), _finite(problem.lb), _finite(problem.ub))
@@ -72,13 +74,21 @@ class ProxQpSolver:
             qp.settings.initial_guess = proxsuite.proxqp.InitialGuess.EQUALITY_CONSTRAINED_INITIAL_GUESS
             qp.init(*args)
         else:
+            # Warm: the previous tick's primal and dual solution, but ProxQP's penalty
+            # parameters back at their defaults. Kept from the previous solve they can be far
+            # from what this tick needs: a roll's warm solves then took up to ~3000 iterations
+            # where a cold start takes 50 (see `rotation-control bench wbc`).
             qp.settings.initial_guess = proxsuite.proxqp.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
-            qp.update(*args)
+            qp.settings.max_iter = self.warm_max_iter
+            settings = qp.settings
+            qp.update(*args, mu_eq=settings.default_mu_eq, mu_in=settings.default_mu_in,
+                      rho=settings.default_rho)
         qp.solve()
         if not fresh and qp.results.info.status.name != 'PROXQP_SOLVED':
             # A warm start from a very different tick can stall ProxQP or make it report the
             # problem infeasible: once more from the equality-constrained initial guess.
             qp.settings.initial_guess = proxsuite.proxqp.InitialGuess.EQUALITY_CONSTRAINED_INITIAL_GUESS
+            qp.settings.max_iter = self.max_iter
             qp.init(*args)
             qp.solve()
         elapsed = time.perf_counter() - t0
@@ -99,9 +109,10 @@ class QpSolversSolver:
     def solve(self, problem):
         """Solve `problem` with qpsolvers; returns a :class:`QpSolution`."""
         import qpsolvers
-        keep = np.isfinite(problem.u)
-        G = problem.C[keep] if problem.C.size else None
-        h = problem.u[keep] if problem.C.size else None
+        upper, lower = np.isfinite(problem.u), np.isfinite(problem.l)
+        G = np.vstack([problem.C[upper], -problem.C[lower]])   # l <= C x <= u as G x <= h
+        h = np.concatenate([problem.u[upper], -problem.l[lower]])
+        G, h = (G, h) if h.size else (None, None)
         lb = np.where(np.isfinite(problem.lb), problem.lb, -1e9)
         ub = np.where(np.isfinite(problem.ub), problem.ub, 1e9)
         t0 = time.perf_counter()
@@ -109,7 +120,7 @@ class QpSolversSolver:
                                solver=self.name)
         elapsed = time.perf_counter() - t0
         found = x is not None and bool(np.all(np.isfinite(x)))
-        return QpSolution(x if found else np.full(problem.vars.n, np.nan), found,
+        return QpSolution(x if found else np.full(problem.H.shape[0], np.nan), found,
                           'solved' if found else 'failed', 0, np.nan, np.nan, elapsed)
 
 
@@ -124,7 +135,7 @@ class ProxQpSparseSolver:
     def solve(self, problem):
         """Solve `problem` with a fresh sparse workspace; returns a :class:`QpSolution`."""
         import scipy.sparse as sp
-        n = problem.vars.n
+        n = problem.H.shape[0]
         C = sp.vstack([sp.csc_matrix(problem.C), sp.identity(n, format='csc')]).tocsc()
         l = _finite(np.concatenate([problem.l, problem.lb]))
         u = _finite(np.concatenate([problem.u, problem.ub]))

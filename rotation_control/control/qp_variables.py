@@ -1,12 +1,15 @@
-"""Layout of the QP's decision vector of Section V: x = (a, tau, gamma, lambda).
+"""Layout of the QP's decision vector of Section V: x = (tau, gamma, a, lambda).
 
-a: generalized accelerations (nv); tau: joint torques (na = nv - 6); gamma: the scalar pose blend of
-Eq. 7; lambda: contact forces, 3 per contact point in that point's contact frame (tangent 1,
-tangent 2, normal). The paper lists x = (a, tau, lambda, gamma); we put gamma before lambda so the
-part of x that does not depend on the contacts, (a, tau, gamma), is a prefix of the same size in
-both supervisor passes: its objective block is built once per tick and shared (see
-:func:`rotation_control.control.wbc_problem.build_problem`). Only the order differs; the QP is the
-same.
+tau: joint torques (na = nv - 6); gamma: the scalar pose blend of Eq. 7; a: generalized
+accelerations (nv); lambda: contact forces, 3 per contact point in that point's contact frame (tangent 1,
+tangent 2, normal). The paper lists x = (a, tau, lambda, gamma). Only the order differs; the QP is
+the same:
+- the part of x that does not depend on the contacts, (tau, gamma, a), is a prefix of the same
+  size in both supervisor passes, so its objective block is built once per tick and shared (see
+  :func:`rotation_control.control.wbc_problem.build_problem`);
+- tau comes first so that the QP without it (see
+  :mod:`rotation_control.control.torque_elimination`) is the contiguous rest of x, y = x[na:];
+- gamma follows tau, so the blend objective's (tau, gamma) is one contiguous block too.
 """
 from dataclasses import dataclass
 
@@ -26,20 +29,30 @@ class QpVariables:
 
     @property
     def n_fixed(self):
-        """Size of the contact-independent prefix (a, tau, gamma)."""
+        """Size of the contact-independent prefix (tau, gamma, a)."""
         return self.nv + self.na + 1
 
     @property
-    def a(self):
-        return slice(0, self.nv)
-
-    @property
     def tau(self):
-        return slice(self.nv, self.nv + self.na)
+        return slice(0, self.na)
 
     @property
     def gamma(self):
-        return self.nv + self.na
+        return self.na
+
+    @property
+    def tau_gamma(self):
+        """tau and gamma together (the blend objective's columns)."""
+        return slice(0, self.na + 1)
+
+    @property
+    def a(self):
+        return slice(self.na + 1, self.na + 1 + self.nv)
+
+    @property
+    def joint_a(self):
+        """The joints' accelerations (a without the floating base's six)."""
+        return slice(self.na + 7, self.na + 1 + self.nv)
 
     @property
     def lam(self):

@@ -7,7 +7,7 @@ pass 1's solution is used). Only tau is applied to the robot. A failed solve fal
 back to joint damping within the effort limits and reports the failure with the problem attached;
 the output is always finite and within limits.
 """
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pinocchio as pin
@@ -23,6 +23,7 @@ from rotation_control.control.objectives.zero_work import (ForceRegularizationOb
                                                            RegularizationObjective,
                                                            ZeroWorkObjective)
 from rotation_control.control.qp_solver import ProxQpSolver
+from rotation_control.control.torque_elimination import eliminate_torques
 from rotation_control.control.wbc_problem import ControlContext, build_problem
 from rotation_control.errors import unknown_choice
 
@@ -89,6 +90,7 @@ class WholeBodyController:
         self.supervisor = ContactSupervisor(robot, **cfg['supervisor'])
         self.contact_points = ContactPointFinder(robot)
         self.solver = solver or ProxQpSolver()
+        self.eliminate_torques = bool(cfg.get('eliminate_torques', True))
         self.failures = 0
 
     def context(self, q, v, centroidal, excursion_rotation, targets):
@@ -119,14 +121,26 @@ class WholeBodyController:
         the controller's torques rather than the damping fallback (MuJoCo's own limit remains).
         """
         problem = build_problem(ctx, self.objectives)
-        solution = self.solver.solve(problem)
+        solution = self.solve_problem(problem)
         if not solution.found and not ctx.relax_joint_limits:
             relaxed = ControlContext(**{**ctx.__dict__, 'relax_joint_limits': True})
             retry = build_problem(relaxed, self.objectives)
-            retry_solution = self.solver.solve(retry)
+            retry_solution = self.solve_problem(retry)
             if retry_solution.found:
                 return retry, retry_solution
         return problem, solution
+
+    def solve_problem(self, problem):
+        """Solve a built WbcProblem; the solution's x is always the full (tau, gamma, a, lambda).
+
+        With ``eliminate_torques`` (the default) the solver gets the smaller QP without tau
+        (see :mod:`rotation_control.control.torque_elimination`).
+        """
+        if not self.eliminate_torques:
+            return self.solver.solve(problem)
+        reduced = eliminate_torques(problem)
+        solution = self.solver.solve(reduced)
+        return replace(solution, x=reduced.expand(solution.x))
 
     def point_forces_world(self, ctx, x):
         """World-frame force at each contact point from the QP solution x, shape (P, 3)."""

@@ -108,7 +108,7 @@ def joint_acceleration_bounds(ctx, margin=None, horizon=None):
 
 @dataclass
 class FixedBlock:
-    """The part of a tick's QP that does not depend on the contact points, over (a, tau, gamma).
+    """The part of a tick's QP that does not depend on the contact points, over (tau, gamma, a).
 
     Built once per tick and shared by both supervisor passes (and the relaxed retry): the
     objective block of the contact-free objectives and the M, S rows of Eq. 2.
@@ -117,7 +117,7 @@ class FixedBlock:
     objectives: list
     H: np.ndarray      # (n_fixed, n_fixed)
     g: np.ndarray      # (n_fixed,)
-    A: np.ndarray      # (nv, n_fixed): [M, -S^T, 0]
+    A: np.ndarray      # (nv, n_fixed): [-S^T, 0, M]
     terms: list
 
 
@@ -126,8 +126,7 @@ def _accumulate(H, g, terms, out):
     for t in terms:
         out.append(t)
         if t.A is None:
-            idx = np.arange(H.shape[0])[t.cols]
-            H[idx, idx] += t.w
+            H.reshape(-1)[::H.shape[0] + 1][t.cols] += t.w   # H's diagonal, as a view
             g[t.cols] -= t.w * t.b
         else:
             WA = t.A * t.w[:, None]
@@ -178,7 +177,7 @@ def build_problem(ctx, objectives):
     for objective in objectives:
         if getattr(objective, 'uses_points', True):
             _accumulate(H, g, objective.terms(ctx), terms)
-    # Eq. 2: M a - S^T tau - J^T lambda = -h
+    # Eq. 2: -S^T tau + M a - J^T lambda = -h  (nothing on gamma)
     A = np.zeros((vs.nv, n))
     A[:, :n0] = fixed.A
     if vs.npoints:
@@ -192,7 +191,7 @@ def build_problem(ctx, objectives):
     lb = np.full(n, -np.inf)
     ub = np.full(n, np.inf)
     lb[vs.tau], ub[vs.tau] = -robot.effort_limit, robot.effort_limit
-    lb[6:vs.nv], ub[6:vs.nv] = joint_acceleration_bounds(ctx)
+    lb[vs.joint_a], ub[vs.joint_a] = joint_acceleration_bounds(ctx)
     lb[vs.lam.start + 2:vs.lam.stop:3] = 0.0  # normal components
     lb[vs.gamma], ub[vs.gamma] = 0.0, 1.0
     return WbcProblem(H, g, A, b, C, l, u, lb, ub, vs, terms, ctx)

@@ -4,6 +4,8 @@ E_B = 1/2 ||gamma tau_a + (1 - gamma) tau_b - tau||^2, with tau_a, tau_b from Eq
 poses r_a, r_b (target velocities zero) and 0 <= gamma <= 1 a decision variable: the QP picks the
 blend. Rows: (tau_a - tau_b) gamma - tau = -tau_b. Gains per joint as in the pose tracker.
 """
+from functools import lru_cache
+
 import numpy as np
 
 from rotation_control.control.objectives import term
@@ -25,8 +27,16 @@ class BlendObjective:
             return []
         ra, rb = ctx.targets.blend
         kp, kd = self.gains.of(ctx.robot)
-        tau_a = pose_torque(ctx, ra, None, kp, kd)
         tau_b = pose_torque(ctx, rb, None, kp, kd)
-        A = np.hstack([-np.eye(ctx.vars.na), (tau_a - tau_b)[:, None]])
-        cols = np.r_[ctx.vars.tau.start:ctx.vars.tau.stop, ctx.vars.gamma]
-        return [term(self.name, A, -tau_b, self.weight, cols)]
+        na = ctx.vars.na
+        A = np.empty((na, na + 1))
+        A[:, :na] = -_identity(na)
+        A[:, na] = ctx.joint_inertia * kp * (ra - rb)   # tau_a - tau_b: the damping cancels
+        return [term(self.name, A, -tau_b, self.weight, ctx.vars.tau_gamma)]
+
+
+@lru_cache(maxsize=4)
+def _identity(n):
+    eye = np.eye(n)
+    eye.flags.writeable = False
+    return eye
