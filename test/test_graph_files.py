@@ -57,7 +57,7 @@ def test_arguments_substitute_with_yaml_types_and_conditions():
     assert specs['hardware_interface'].parameters['hardware_interface']['control_rate'] == 120
     assert specs['wbc_controller'].respawn
     composed = {s.name: s for s in graph.resolve({'composed': 'true'})}
-    assert set(composed) == {'control', 'robot_state_publisher'}
+    assert set(composed) == {'control'}
     assert composed['control'].nodes == ['hardware_interface', 'state_estimator',
                                          'contact_supervisor', 'wbc_controller', 'behavior_manager']
     assert set(composed['control'].params_document()) == set(composed['control'].nodes)
@@ -162,3 +162,14 @@ def test_cli_dry_run_prints_every_process(capsys):
     for name in ('hardware_interface', 'state_estimator', 'contact_supervisor', 'wbc_controller'):
         assert f'{name}: ' in out
     assert "'behavior': 'stand'" in out
+
+
+def test_a_process_of_another_package_is_skipped_only_when_optional():
+    """A process from a package that is not installed: started nowhere when `optional`, a
+    ConfigError naming the package otherwise."""
+    from rotation_control.launch_graph import ProcessSpec, executable_command
+    spec = ProcessSpec(name='viewer', package='no_such_ros_package', executable='viewer')
+    with pytest.raises(ConfigError, match='no_such_ros_package'):
+        executable_command(spec)
+    spec.optional = True
+    assert executable_command(spec) is None

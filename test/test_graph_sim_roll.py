@@ -87,6 +87,41 @@ def test_clock_and_joint_states_rates(graph):
     assert description is not None and '<robot name="rc_humanoid">' in description.data
 
 
+def test_tf_places_every_link_and_the_base_where_odom_says(graph):
+    """/tf: odom -> base_link (the pose /odom has for the same stamp) and a transform to every
+    other link of /robot_description from its parent, so RViz and Foxglove show the robot."""
+    import xml.etree.ElementTree as ET
+
+    from tf2_msgs.msg import TFMessage   # built by .ci/bootstrap where ROS 2 is the PyPI wheels
+
+    from rotation_control.nodes import qos
+    procs, _, probe = graph
+    # a probe of its own: a /tf subscriber makes the estimator publish 22 transforms a tick,
+    # which the other tests' probe need not deserialize
+    tf_probe = Probe(procs.domain, {'tf': (TFMessage, '/tf', qos.TF)})
+    try:
+        wait_for(lambda: len(tf_probe.get('tf')) > 30, 30, what='/tf')
+        tf = tf_probe.get('tf')[-20:]
+    finally:
+        tf_probe.close()
+    links = {link.get('name')
+             for link in ET.fromstring(probe.latest('description').data).iter('link')}
+    odom = {stamp_of(m): m for _, m in probe.get('odom')}
+    checked = 0
+    for _, msg in tf:
+        by_child = {t.child_frame_id: t for t in msg.transforms}
+        base = by_child['base_link']
+        assert base.header.frame_id == 'odom'
+        assert set(by_child) == links   # base_link from odom, every other link from its parent
+        assert len({stamp_of(t) for t in msg.transforms}) == 1
+        ns = stamp_of(base)
+        if ns in odom:
+            p, tr = odom[ns].pose.pose.position, base.transform.translation
+            assert (tr.x, tr.y, tr.z) == (p.x, p.y, p.z)
+            checked += 1
+    assert checked > 0, 'no /tf stamp matched an /odom stamp'
+
+
 def assert_odom_matches_the_runner(odom):
     """/odom (stamp -> msg) of a `hold` graph: its base position two ticks before the newest
     equals the in-process Runner's after as many ticks, to 1e-9 m."""
@@ -130,11 +165,15 @@ def test_controller_killed_safe_command_then_resume(graph):
     # From the applied commands: after the last controller tick, the next ones are joint damping.
     joints = {stamp_of(m): np.asarray(m.velocity) for _, m in probe.get('joints')}
     applied = [(t, stamp_of(m), np.asarray(m.effort)) for t, m in probe.get('applied')]
-    safe = [s for t, s, e in applied if t > killed_at and s in joints
-            and np.allclose(e, -0.5 * joints[s], atol=1e-9)]
-    assert safe, 'no safe command was applied'
-    before = [s for t, s, e in applied if t <= killed_at]
-    assert (safe[0] - max(before)) // TICK_NS <= 3
+
+    def is_safe(stamp, effort):
+        return stamp in joints and np.allclose(effort, -0.5 * joints[stamp], atol=1e-9)
+
+    first_safe = min((s for t, s, e in applied if t > killed_at and is_safe(s, e)), default=None)
+    assert first_safe is not None, 'no safe command was applied'
+    # by stamp, not by arrival: the probe may receive a tick's command after the kill
+    last_controller = max(s for _, s, e in applied if s < first_safe and not is_safe(s, e))
+    assert (first_safe - last_controller) // TICK_NS <= 3
     wait_for(lambda: 'applying the safe command' in log_text(launcher), 10,
              what='the fallback in the log')
     wait_for(lambda: 'respawning wbc_controller' in log_text(launcher), 10, what='respawn')
@@ -207,11 +246,16 @@ def test_launcher_exits_non_zero_when_a_node_dies(tmp_path):
         procs.stop_all()
 
 
-def test_forward_roll_completes_through_the_graph(tmp_path):
-    """forward_roll through the graph: one revolution counted from /rotation_indices/excursion."""
+@pytest.mark.parametrize('composed', [False, True], ids=['one_process_per_node', 'composed'])
+def test_forward_roll_completes_through_the_graph(tmp_path, composed):
+    """forward_roll through the graph: one revolution counted from /rotation_indices/excursion.
+
+    Composed, the controller's second pass starts from the supervisor's first (one shared
+    BehaviorStep), which the controller logs."""
     domain = next_domain()
     procs = Processes(domain, tmp_path)
-    launcher = launch(procs, 'behavior:=forward_roll', 'command_timeout:=0.5')
+    launcher = launch(procs, 'behavior:=forward_roll', 'command_timeout:=0.5',
+                      f'composed:={str(composed).lower()}')
     probe = Probe(domain, topics())
     try:
         wait_for(lambda: probe.latest('excursion'), STARTUP, what='the excursion topic')
@@ -225,6 +269,8 @@ def test_forward_roll_completes_through_the_graph(tmp_path):
             time.sleep(0.2)
         print(f'forward_roll: {revolutions:.2f} revolutions through the graph')
         assert revolutions >= 1.0
+        shared = "starts from the contact_supervisor's pass 1" in log_text(launcher)
+        assert shared == composed
     finally:
         probe.close()
         procs.stop_all()

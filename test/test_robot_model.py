@@ -72,3 +72,38 @@ def test_unknown_pose_lists_poses(robot):
     """Asking for a pose that is not in the config lists the poses."""
     with pytest.raises(ModelError, match='poses: stand, crouch'):
         robot.pose('cartwheel')
+
+
+def test_link_transforms_place_every_link_where_mujoco_does(robot):
+    """/tf's parent -> child transforms, chained from odom -> root link, against MuJoCo's own
+    body poses (its forward kinematics of the same URDF) at random configurations."""
+    import mujoco
+    import pinocchio as pin
+
+    from rotation_control.model.link_transforms import LinkTransforms
+    from rotation_control.sim import make_backend
+    links = LinkTransforms(robot)
+    children = [child for _, child in links.pairs]
+    assert len(children) == robot.na and len(set(children)) == len(children)
+    assert robot.root_link not in children
+    backend = make_backend('mujoco', robot)
+    rng = np.random.default_rng(5)
+    compared = 0
+    for _ in range(5):
+        q = robot.standing_configuration('crouch', 0.3)
+        q[7:] = rng.uniform(robot.lower, robot.upper)
+        quat = rng.normal(size=4)
+        q[3:7] = quat / np.linalg.norm(quat)
+        backend.reset(q)
+        world = {robot.root_link: pin.XYZQUATToSE3(q[:7])}
+        for parent, child, xyz, xyzw in links(q):   # URDF order: parents come first
+            world[child] = world[parent] * pin.XYZQUATToSE3(np.r_[xyz, xyzw])
+        for name, pose in world.items():
+            body = mujoco.mj_name2id(backend.model, mujoco.mjtObj.mjOBJ_BODY, name)
+            if body < 0:
+                continue   # a link MuJoCo merged into its parent
+            np.testing.assert_allclose(pose.translation, backend.data.xpos[body], atol=1e-9)
+            np.testing.assert_allclose(pose.rotation, backend.data.xmat[body].reshape(3, 3),
+                                       atol=1e-9)
+            compared += 1
+    assert compared >= 5 * (robot.na + 1) - 5 * 2   # nearly every link is a MuJoCo body

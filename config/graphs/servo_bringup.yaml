@@ -50,8 +50,6 @@ nodes:
   behavior_manager:
     robot: ${robot}
     behavior: ${behavior}
-  robot_state_publisher:
-    robot_description: {file: urdf/humanoid.urdf}
 
 processes:
   - {name: hardware_interface, executable: hardware_interface, lifecycle: true}
@@ -63,5 +61,3 @@ processes:
      nodes: [state_estimator, contact_supervisor, wbc_controller],       # within one period
      respawn: true, respawn_delay: 1.0}
   - {name: behavior_manager, executable: behavior_manager}
-  - {name: robot_state_publisher, package: robot_state_publisher,
-     executable: robot_state_publisher, optional: true}

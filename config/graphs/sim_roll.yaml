@@ -60,9 +60,6 @@ nodes:                       # parameters of each node, wherever it runs
     planner_config: flight_planner.yaml
     solver: ''               # '' = the config's
     rate: ${control_rate}    # Hz, targets along the timeline
-  robot_state_publisher:
-    use_sim_time: true
-    robot_description: {file: urdf/humanoid.urdf}
 
 processes:
   - {name: hardware_interface, executable: hardware_interface, lifecycle: true, unless: composed}
@@ -75,5 +72,3 @@ processes:
              wbc_controller, behavior_manager]}                           # thread (no respawn)
   - {name: behavior_manager, executable: behavior_manager, unless: composed}
   - {name: flight_planner, executable: flight_planner, if: flight_planner}
-  - {name: robot_state_publisher, package: robot_state_publisher,
-     executable: robot_state_publisher, optional: true}   # link transforms on /tf (ROS 2 install)

@@ -257,18 +257,29 @@ def pose_array(ns, poses, frame_id='odom'):
     return msg
 
 
-def tf_message(ns, q_base, frame_id='odom', child_frame_id='base_link'):
-    """tf2_msgs/TFMessage with the base transform, or None where tf2_msgs is not installed."""
+def tf_message(ns, q_base, frame_id='odom', child_frame_id='base_link', links=()):
+    """tf2_msgs/TFMessage: the base transform and each link's from its parent link.
+
+    `links`: (parent, child, translation, quaternion xyzw) as
+    :class:`rotation_control.model.link_transforms.LinkTransforms` gives them. None where
+    tf2_msgs is not installed.
+    """
     try:
         from geometry_msgs.msg import TransformStamped
         from tf2_msgs.msg import TFMessage
     except ImportError:
         return None
-    t = TransformStamped()
-    t.header.stamp = stamp(ns)
-    t.header.frame_id = frame_id
-    t.child_frame_id = child_frame_id
-    tr, r = t.transform.translation, t.transform.rotation
-    tr.x, tr.y, tr.z = floats(q_base[:3])
-    r.x, r.y, r.z, r.w = floats(q_base[3:7])
-    return TFMessage(transforms=[t])
+    header_stamp = stamp(ns)
+
+    def transform(parent, child, xyz, xyzw):
+        t = TransformStamped()
+        t.header.stamp = header_stamp
+        t.header.frame_id = parent
+        t.child_frame_id = child
+        tr, r = t.transform.translation, t.transform.rotation
+        tr.x, tr.y, tr.z = floats(xyz)
+        r.x, r.y, r.z, r.w = floats(xyzw)
+        return t
+
+    return TFMessage(transforms=[transform(frame_id, child_frame_id, q_base[:3], q_base[3:7])]
+                     + [transform(*link) for link in links])

@@ -6,6 +6,7 @@
 * ``CLOCK``: ``/clock``, reliable keep last 1 (rclpy's time source subscribes best effort, which
   matches a reliable publisher).
 * ``DIAGNOSTICS``: ``/diagnostics`` as ``diagnostic_updater`` publishes it (reliable, depth 10).
+* ``TF``: ``/tf`` as tf2_ros' TransformBroadcaster publishes it (reliable, volatile, depth 100).
 """
 import time
 
@@ -21,6 +22,8 @@ CLOCK = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
 DIAGNOSTICS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,
                          reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.VOLATILE)
+TF = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100,
+                reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 
 
 def quiet_subscription():

@@ -8,8 +8,9 @@ a robot without an IMU: the support foot is taken to be flat on the ground, see
 ``/odom`` (nav_msgs/Odometry, odom -> base_link), the rotation indices of Section III-A in the odom
 frame (``/rotation_indices/angular_momentum`` H about the CM, ``angular_velocity`` omega = Ic^-1 H,
 ``excursion`` phi of Eq. 1 as an unbounded rotation vector, ``excursion_orientation`` R_phi),
-``/rotation_indices/com`` and ``/rotation_indices/linear_momentum``, and ``/tf`` odom -> base_link
-where tf2_msgs is installed.
+``/rotation_indices/com`` and ``/rotation_indices/linear_momentum``, and ``/tf``: odom -> base_link
+and every link from its parent link (as robot_state_publisher would from ``/joint_states``), where
+tf2_msgs is installed (.ci/bootstrap builds it when ROS 2 comes from the PyPI wheels).
 """
 import sys
 
@@ -34,7 +35,7 @@ PARAMETERS = {
     'flight_accel': (2.0, 'specific force below which the robot is in flight [m/s^2]'),
     'odom_frame': ('odom', 'world frame id (REP-105)'),
     'base_frame': ('base_link', 'floating-base frame id'),
-    'publish_tf': (True, 'publish odom -> base_link on /tf (needs tf2_msgs)'),
+    'publish_tf': (True, 'publish odom -> base_link and the links on /tf (needs tf2_msgs)'),
 }
 PENETRATION_WARNING = 0.02  # m below the ground: the flat-foot assumption does not hold
 SOURCES = {'truth': ('joints', 'truth'), 'imu': ('joints', 'imu'), 'flat_foot': ('joints',)}
@@ -94,8 +95,13 @@ class StateEstimator(Node):
             self.get_logger().info('tf2_msgs is not installed: /tf is not published (the base '
                                    'pose is on /odom)')
             return None
-        return self.create_publisher(TFMessage, '/tf', qos.STATE,
-                                         event_callbacks=qos.quiet_publisher())
+        from rotation_control.model.link_transforms import LinkTransforms
+        self.links = LinkTransforms(self.robot)
+        if self.robot.root_link != self.base:
+            self.get_logger().warning(f"base_frame '{self.base}' is not the URDF's root link "
+                                      f"'{self.robot.root_link}': /tf has two trees")
+        return self.create_publisher(TFMessage, '/tf', qos.TF,
+                                     event_callbacks=qos.quiet_publisher())
 
     def _add(self, key, msg):
         ns = cv.stamp_ns(msg.header.stamp)
@@ -146,7 +152,8 @@ class StateEstimator(Node):
              lambda: cv.vector3_stamped(ns, c.linear_momentum, f)),
         ]
         if self.tf_pub is not None:
-            out.append((self.tf_pub, lambda: cv.tf_message(ns, state.q[:7], f, self.base)))
+            out.append((self.tf_pub, lambda: cv.tf_message(ns, state.q[:7], f, self.base,
+                                                            self.links(state.q))))
         self.cache = [[pub, make, qos.publish_if_heard(pub, make)] for pub, make in out]
 
     def _republish(self, ns):

@@ -1,0 +1,57 @@
+"""Every URDF link's pose from its parent link, for ``/tf`` (what robot_state_publisher does).
+
+For each joint of the URDF (revolute, prismatic, fixed, ...), the transform parent link -> child
+link at configuration q, computed with pinocchio's forward kinematics of the body frames. With the
+floating base's odom -> root link, the transforms let RViz and Foxglove place every link of
+``/robot_description``.
+"""
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pinocchio as pin
+
+from rotation_control.errors import ConfigError
+
+
+class LinkTransforms:
+    """Parent -> child link transforms of `robot`'s URDF joints.
+
+    Args:
+        robot: a :class:`rotation_control.model.RobotModel` (its URDF text and pinocchio model).
+    """
+
+    def __init__(self, robot):
+        self.robot = robot
+        self.model = robot.model
+        self.data = self.model.createData()   # its own: never disturbs robot.data
+        try:
+            root = ET.fromstring(robot.urdf_text)
+        except ET.ParseError as exc:
+            raise ConfigError(f'{robot.urdf_path}: not valid URDF XML ({exc})') from exc
+        self.pairs = []          # (parent link, child link), in URDF order
+        self._frames = []        # (parent frame id, child frame id)
+        for joint in root.iter('joint'):
+            parent, child = joint.find('parent'), joint.find('child')
+            if parent is None or child is None:
+                raise ConfigError(f"{robot.urdf_path}: joint '{joint.get('name')}' needs a "
+                                  f"<parent link=...> and a <child link=...>")
+            names = parent.get('link'), child.get('link')
+            ids = [self._body_frame(name) for name in names]
+            self.pairs.append(names)
+            self._frames.append(tuple(ids))
+
+    def _body_frame(self, link):
+        if not self.model.existBodyName(link):
+            raise ConfigError(f"{self.robot.urdf_path}: link '{link}' is not a body of the model")
+        return self.model.getBodyId(link)
+
+    def __call__(self, q):
+        """[(parent, child, translation (3,) [m], quaternion (x, y, z, w))] at configuration q."""
+        pin.framesForwardKinematics(self.model, self.data, np.asarray(q, dtype=float))
+        oMf = self.data.oMf
+        out = []
+        for (parent, child), (i, j) in zip(self.pairs, self._frames):
+            placement = oMf[i].actInv(oMf[j])
+            out.append((parent, child, placement.translation.copy(),
+                        pin.Quaternion(placement.rotation).coeffs().copy()))
+        return out
