@@ -33,3 +33,28 @@ def test_a_push_far_too_strong_is_not_survived(robot):
     """Negative control for the push checker: 4 N s forward knocks it over."""
     ok, _ = push_trial(robot, 'mujoco', [4.0, 0.0, 0.0], recover=1.0)
     assert not ok
+
+
+def test_reference_motion_interpolates_and_wraps_like_np_interp(robot):
+    """Keyframe playback against np.interp joint by joint: inside the keyframes, across the
+    periodic wrap (many periods away, negative times), and clamped when not periodic; the
+    phase-locked time is the inverse of the keyframe phases."""
+    from rotation_control.control.reference_motion import ReferenceMotion
+    keyframes = [{'t': 0.0, 'phase': 0.0, 'pose': {robot.joint_names[0]: 0.2}},
+                 {'t': 0.4, 'phase': 1.0, 'pose': {robot.joint_names[0]: -0.5,
+                                                   robot.joint_names[3]: 1.0}},
+                 {'t': 1.0, 'phase': 2 * np.pi, 'pose': {robot.joint_names[0]: 0.2}}]
+    periodic = ReferenceMotion(robot, keyframes, periodic=True)
+    clamped = ReferenceMotion(robot, keyframes, periodic=False)
+    times = np.array([k['t'] for k in keyframes])
+    poses = periodic.poses
+    for t in np.linspace(-3.3, 7.7, 97):
+        expected = [np.interp(t % 1.0, times, poses[:, j]) for j in range(robot.na)]
+        np.testing.assert_allclose(periodic.pose(t), expected, atol=1e-12)
+        expected = [np.interp(t, times, poses[:, j]) for j in range(robot.na)]
+        np.testing.assert_allclose(clamped.pose(t), expected, atol=1e-12)
+    assert periodic.time_at_phase(1.0) == pytest.approx(0.4)
+    assert periodic.time_at_phase(1.0 + 4 * np.pi) == pytest.approx(0.4)
+    a, b = periodic.blend_poses(0.2, 0.1)
+    np.testing.assert_allclose(a, periodic.pose(0.1))
+    np.testing.assert_allclose(b, periodic.pose(0.3))

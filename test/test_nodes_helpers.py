@@ -162,11 +162,42 @@ def test_touching_set_is_that_of_each_geometry_lowest_point(robot):
         quat = rng.normal(size=4)
         q[3:7] = quat / np.linalg.norm(quat)
         for height in (0.005, 0.1, 0.25):
-            step.touch_height = height
             pin.forwardKinematics(robot.model, robot.data, q)
             expected = [c.name for c in robot.contacts if not c.is_head
                         and c.lowest_point(robot.data.oMi[c.joint_id])[2] < height]
-            assert step._touching(q) == expected
+            assert step._touching(q, height) == expected
+
+
+def test_a_shared_step_gives_the_one_process_torques_and_reuses_only_its_own_tick(robot):
+    """Supervisor then controller on one shared BehaviorStep (composition): the second pass
+    starts from the first pass of the same tick, and the torques are exactly those of the
+    one-process controller; a command for other inputs computes afresh."""
+    from rotation_control.behaviors import make_behavior
+    from rotation_control.indices import centroidal_state
+    from rotation_control.nodes.behavior_steps import BehaviorStep
+    from rotation_control.runner import Runner
+    from rotation_control.sim import make_backend
+    reference = make_behavior('forward_roll', robot)
+    runner = Runner(robot, make_backend('mujoco', robot), reference)
+    runner.reset()
+    step = BehaviorStep(make_behavior('forward_roll', robot))
+    for tick in range(40):
+        state = runner.backend.state()
+        centroidal = centroidal_state(robot, state.q, state.v)
+        active = step.active_contacts(state, centroidal, runner.excursion)
+        tau = step.command(state, centroidal, runner.excursion, active)
+        expected = runner.tick()   # the reference behavior: both passes in one call
+        assert np.array_equal(expected.q, state.q)
+        np.testing.assert_allclose(tau, reference.last.tau, atol=1e-6)  # two ProxQP workspaces
+        assert active == [robot.contacts[k].name for k in reference.last.active]
+    assert step.reused_first_pass == 40
+    # another tick's inputs: no reuse (the pass-1 result is used once, for its own tick)
+    state = runner.backend.state()
+    centroidal = centroidal_state(robot, state.q, state.v)
+    step.active_contacts(state, centroidal, runner.excursion)
+    moved = type(state)(**{**state.__dict__, 'v': state.v + 1e-9})
+    step.command(moved, centroidal_state(robot, moved.q, moved.v), runner.excursion, active)
+    assert step.reused_first_pass == 40
 
 
 def test_sim_plant_imu_from_the_base_velocity_before_each_step(robot):

@@ -41,11 +41,11 @@ class ContactSupervisor:
         """
         if points.count == 0:
             return []
-        geometry = points.geometry
+        geometry = points.geometry.tolist()
         order = None
-        if np.any(geometry[1:] < geometry[:-1]):   # group each geometry's points together
-            order = np.argsort(geometry, kind='stable')
-            geometry, forces_world = geometry[order], forces_world[order]
+        if any(b < a for a, b in zip(geometry, geometry[1:])):   # group each geometry's points
+            order = np.argsort(points.geometry, kind='stable')
+            geometry, forces_world = [geometry[i] for i in order], forces_world[order]
         r = (points.positions if order is None else points.positions[order]) - com
         f = forces_world
         wrench = np.empty((len(f), 6))
@@ -53,8 +53,8 @@ class ContactSupervisor:
         wrench[:, 3] = r[:, 1] * f[:, 2] - r[:, 2] * f[:, 1]   # (p - c) x f about the CM
         wrench[:, 4] = r[:, 2] * f[:, 0] - r[:, 0] * f[:, 2]
         wrench[:, 5] = r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]
-        starts = np.flatnonzero(np.r_[True, geometry[1:] != geometry[:-1]])
+        starts = [i for i, k in enumerate(geometry) if i == 0 or k != geometry[i - 1]]
         per_geometry = np.add.reduceat(wrench, starts, axis=0) ** 2
         loaded = ((per_geometry[:, :3].sum(axis=1) > self.force_threshold ** 2)
                   | (per_geometry[:, 3:].sum(axis=1) > self.torque_threshold ** 2))
-        return geometry[starts[loaded]].tolist()
+        return [geometry[starts[i]] for i in np.flatnonzero(loaded).tolist()]

@@ -9,6 +9,8 @@ reference time t_r: r_a = r(t_r - dt), r_b = r(t_r + dt), with t_r either
       the character's (mod 2 pi for periodic rolls), so the character's progress, not the clock,
       advances the motion.
 """
+import bisect
+
 import numpy as np
 
 from rotation_control.config_files import load_yaml, require
@@ -35,7 +37,9 @@ class ReferenceMotion:
         self.phases = (np.array([float(k['phase']) for k in frames])
                        if all('phase' in k for k in frames) else None)
         self.periodic = periodic
-        self.period = self.times[-1] - self.times[0]
+        self.period = float(self.times[-1] - self.times[0])
+        self._times = self.times.tolist()             # for bisect on Python floats
+        self._steps = np.diff(self.poses, axis=0)      # r(t_{i+1}) - r(t_i)
         if self.phases is not None and np.any(np.diff(self.phases) <= 0):
             raise ConfigError(f'{name}: keyframe phases must increase with time')
 
@@ -47,17 +51,19 @@ class ReferenceMotion:
                    str(path))
 
     def _wrap_time(self, t):
+        first, last = self._times[0], self._times[-1]
         if self.periodic:
-            return self.times[0] + np.mod(t - self.times[0], self.period)
-        return float(np.clip(t, self.times[0], self.times[-1]))
+            return first + (float(t) - first) % self.period
+        return min(max(float(t), first), last)
 
     def pose(self, t):
         """r(t): joint angles [rad], shape (na,)."""
         t = self._wrap_time(t)
-        i = int(np.clip(np.searchsorted(self.times, t, side='right') - 1, 0, len(self.times) - 2))
-        t0, t1 = self.times[i], self.times[i + 1]
+        times = self._times
+        i = min(max(bisect.bisect_right(times, t) - 1, 0), len(times) - 2)
+        t0, t1 = times[i], times[i + 1]
         s = min(max((t - t0) / (t1 - t0), 0.0), 1.0)
-        return self.poses[i] + s * (self.poses[i + 1] - self.poses[i])
+        return self.poses[i] + s * self._steps[i]
 
     def time_at_phase(self, phase):
         """t_r at which the reference excursion equals `phase` [rad] (mod the cycle if periodic)."""

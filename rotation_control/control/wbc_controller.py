@@ -90,6 +90,7 @@ class WholeBodyController:
         self.supervisor = ContactSupervisor(robot, **cfg['supervisor'])
         self.contact_points = ContactPointFinder(robot)
         self.solver = solver or ProxQpSolver()
+        self._lower = np.tri(robot.nv, k=-1, dtype=bool)
         self.eliminate_torques = bool(cfg.get('eliminate_torques', True))
         self.failures = 0
 
@@ -97,7 +98,8 @@ class WholeBodyController:
         """Dynamics terms of one tick and the pass-1 contact points."""
         robot, model, data = self.robot, self.robot.model, self.robot.data
         pin.computeAllTerms(model, data, q, v)
-        M = np.triu(data.M) + np.triu(data.M, 1).T
+        M = data.M   # pinocchio fills the upper triangle
+        M = np.where(self._lower, M.T, M)
         h = np.array(data.nle)
         h[6:] += robot.damping * v[6:]
         pin.dccrba(model, data, q, v)
@@ -167,28 +169,34 @@ class WholeBodyController:
         """
         if not (np.all(np.isfinite(q)) and np.all(np.isfinite(v))):
             return self._fallback(np.nan_to_num(v), None, [], 'non-finite state')
-        solutions = []
         if active is None:
             ctx, problem, first, active = self.first_pass(q, v, centroidal, excursion_rotation,
                                                           targets)
-            solutions.append(first)
             if not first.found:
-                return self._fallback(v, problem, solutions, f'pass 1: {first.status}')
+                return self._fallback(v, problem, [first], f'pass 1: {first.status}')
+            return self.second_pass(ctx, active, problem, first)
+        return self.second_pass(self.context(q, v, centroidal, excursion_rotation, targets), active)
+
+    def second_pass(self, ctx, active, problem=None, first=None):
+        """Section VI's second pass on the tick `ctx` with the geometries `active`.
+
+        Given pass 1's `problem` and solution `first` (from :meth:`first_pass` on the same
+        `ctx`), a pass 2 that keeps every pass-1 point is that very QP, and its solution is used.
+        """
+        solutions = [] if first is None else [first]
+        kept = set(active)
+        if (first is not None and first.found
+                and all(k in kept for k in ctx.points.geometry.tolist())):
+            ctx2, second = ctx, first   # and `problem` is pass 1's
         else:
-            ctx = self.context(q, v, centroidal, excursion_rotation, targets)
-        keep = ctx.points.subset(active)
-        if solutions and keep.count == ctx.points.count:
-            # Every pass-1 point stays: pass 2 would be the very same QP, solved already.
-            ctx2, second = ctx, solutions[0]   # and `problem` is pass 1's
-        else:
-            ctx2 = ctx.with_points(keep)
+            ctx2 = ctx.with_points(ctx.points.subset(active))
             problem, second = self.solve(ctx2)
         solutions.append(second)
         if not second.found:
-            return self._fallback(v, problem, solutions, f'pass 2: {second.status}')
+            return self._fallback(ctx.v, problem, solutions, f'pass 2: {second.status}')
         tau = second.x[ctx2.vars.tau]
         if not np.all(np.isfinite(tau)):
-            return self._fallback(v, problem, solutions, 'non-finite torques')
+            return self._fallback(ctx.v, problem, solutions, 'non-finite torques')
         geometry_forces = np.zeros((len(self.robot.contacts), 3))
         np.add.at(geometry_forces, ctx2.points.geometry, self.point_forces_world(ctx2, second.x))
         return ControllerOutput(

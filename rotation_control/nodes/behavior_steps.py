@@ -3,8 +3,14 @@
 The contact supervisor node asks :meth:`BehaviorStep.active_contacts` (Section VI's first pass);
 the controller node asks :meth:`BehaviorStep.command` with that set (the second pass). For the
 QP behaviors both go through the behavior's own :class:`WholeBodyController`
-(``first_pass`` and ``compute(..., active=...)``, with its fallback); for behaviors without a QP
-(``hold``) the active set is the touching non-head geometry and the command is the behavior's own.
+(``first_pass`` and ``second_pass``, with its fallback); for behaviors without a QP (``hold``)
+the active set is the touching non-head geometry and the command is the behavior's own.
+
+When both nodes run in one process (composition) they share one step (:func:`shared_step`):
+the second pass then starts from the first pass of the same tick — its targets, dynamics terms,
+contact points and, when the supervisor keeps every point, its solution — as the one-process
+controller does, instead of computing them again. A tick is recognized by its inputs (q, v and
+the excursion orientation, bit for bit); anything else computes afresh.
 """
 import numpy as np
 
@@ -33,28 +39,43 @@ class BehaviorStep:
         self.touch_height = float(touch_height)
         self.names = self.robot.contact_names
         self.last_ok = True
+        self.reused_first_pass = 0   # second passes that started from this tick's first pass
         self._heights = None
+        self._first = None           # (inputs, targets, ctx, problem, solution) of the last pass 1
 
-    def active_contacts(self, state, centroidal, excursion):
-        """Names of the contacts the controller may use this tick."""
+    def active_contacts(self, state, centroidal, excursion, touch_height=None):
+        """Names of the contacts the controller may use this tick.
+
+        `touch_height` overrides the step's for behaviors without a QP.
+        """
         if self.qp is None:
-            return self._touching(state.q)
+            return self._touching(state.q, self.touch_height if touch_height is None
+                                  else float(touch_height))
         targets = self.behavior.targets(state, centroidal, excursion)
-        *_, active = self.qp.first_pass(state.q, state.v, centroidal, excursion.rotation, targets)
+        ctx, problem, first, active = self.qp.first_pass(state.q, state.v, centroidal,
+                                                         excursion.rotation, targets)
+        self._first = (_inputs(state, excursion), targets, ctx, problem, first)
         return [self.names[k] for k in active]
 
     def command(self, state, centroidal, excursion, active):
         """Joint torques [N m], shape (na,), using only the contacts named in `active`."""
         if self.qp is None:
             return self.behavior.command(state, centroidal, excursion)
-        targets = self.behavior.targets(state, centroidal, excursion)
         keep = [self.names.index(n) for n in active if n in self.names]
-        out = self.qp.compute(state.q, state.v, centroidal, excursion.rotation, targets,
-                              active=keep)
+        first, self._first = self._first, None
+        if (first is not None and np.all(np.isfinite(state.q)) and np.all(np.isfinite(state.v))
+                and _same_inputs(first[0], _inputs(state, excursion))):
+            _, _, ctx, problem, solution = first
+            self.reused_first_pass += 1
+            out = self.qp.second_pass(ctx, keep, problem, solution)
+        else:
+            targets = self.behavior.targets(state, centroidal, excursion)
+            out = self.qp.compute(state.q, state.v, centroidal, excursion.rotation, targets,
+                                  active=keep)
         self.last_ok = out.ok
         return out.tau
 
-    def _touching(self, q):
+    def _touching(self, q, touch_height):
         """Names of the non-head geometry whose lowest point (``ContactGeometry.lowest_point``,
         up = z) is below ``touch_height``; every corner's height at once, from each moving
         joint's placement (the corners in their joint frame are constant, built once)."""
@@ -63,7 +84,30 @@ class BehaviorStep:
         if self._heights is None:
             self._heights = _CornerHeights([c for c in self.robot.contacts if not c.is_head])
         z = self._heights.lowest(self.robot.data.oMi)
-        return [self._heights.names[k] for k in np.flatnonzero(z < self.touch_height)]
+        return [self._heights.names[k] for k in np.flatnonzero(z < touch_height)]
+
+
+def _inputs(state, excursion):
+    return (state.q, state.v, excursion.rotation)
+
+
+def _same_inputs(a, b):
+    return all(np.array_equal(x, y) for x, y in zip(a, b))
+
+
+_SHARED = {}
+
+
+def shared_step(key, make):
+    """The process's BehaviorStep for `key`, made by ``make()`` on first use.
+
+    The supervisor and controller nodes of one behavior (same robot, behavior and rate) in one
+    process get the same step, so the controller's second pass reuses the supervisor's first.
+    Nodes in one process are spun by one thread (:func:`rotation_control.nodes.runtime.run_node`).
+    """
+    if key not in _SHARED:
+        _SHARED[key] = make()
+    return _SHARED[key]
 
 
 class _CornerHeights:

@@ -28,9 +28,8 @@ class ContactSupervisorNode(Node):
     def __init__(self, **kwargs):
         super().__init__('contact_supervisor', **kwargs)
         self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
-        from rotation_control.nodes.behavior_steps import BehaviorStep
-        self.robot, behavior = load_behavior(self)
-        self.step = BehaviorStep(behavior, self.p('touch_height'))
+        self.step = behavior_step(self)
+        self.robot = self.step.robot
         self.candidates = [c.name for c in self.robot.contacts if not c.is_head]
         self.pub = self.create_publisher(String, '/active_contacts', qos.STATE,
                                          event_callbacks=qos.quiet_publisher())
@@ -39,9 +38,17 @@ class ContactSupervisorNode(Node):
                        lazy_centroidal=self.step.qp is None)
 
     def _on_tick(self, ns, state, centroidal, excursion, _):
-        active = self.step.active_contacts(state, centroidal, excursion)
+        active = self.step.active_contacts(state, centroidal, excursion, self.p('touch_height'))
         self.last = cv.contact_set(ns, active, self.candidates)
         self.pub.publish(self.last)
+
+
+def behavior_step(node):
+    """The BehaviorStep of the node's ``robot``, ``behavior`` and ``control_rate``: shared by the
+    supervisor and controller nodes of one process (see behavior_steps.shared_step)."""
+    from rotation_control.nodes.behavior_steps import BehaviorStep, shared_step
+    key = (node.p('robot'), node.p('behavior'), node.p('control_rate'))
+    return shared_step(key, lambda: BehaviorStep(load_behavior(node)[1]))
 
 
 def load_behavior(node):

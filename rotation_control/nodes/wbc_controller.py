@@ -12,7 +12,7 @@ from sensor_msgs.msg import JointState
 
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
-from rotation_control.nodes.contact_supervisor import load_behavior
+from rotation_control.nodes.contact_supervisor import behavior_step
 from rotation_control.nodes.runtime import Parameters
 from rotation_control.nodes.tick_inputs import subscribe_tick
 
@@ -29,9 +29,8 @@ class WbcControllerNode(Node):
     def __init__(self, **kwargs):
         super().__init__('wbc_controller', **kwargs)
         self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
-        from rotation_control.nodes.behavior_steps import BehaviorStep
-        self.robot, behavior = load_behavior(self)
-        self.step = BehaviorStep(behavior)
+        self.step = behavior_step(self)
+        self.robot = self.step.robot
         self.pub = self.create_publisher(JointState, '/joint_commands', qos.STATE,
                                          event_callbacks=qos.quiet_publisher())
         self.last = None
@@ -40,7 +39,11 @@ class WbcControllerNode(Node):
                        with_active=True, lazy_centroidal=self.step.qp is None)
 
     def _on_tick(self, ns, state, centroidal, excursion, active):
+        reused = self.step.reused_first_pass
         tau = self.step.command(state, centroidal, excursion, active)
+        if reused == 0 and self.step.reused_first_pass == 1:
+            self.get_logger().info("pass 2 starts from the contact_supervisor's pass 1 of the "
+                                   "same tick (both nodes in this process)")
         if not self.step.last_ok:
             self.failures += 1
             self.get_logger().warning('QP failed: joint damping commanded',
