@@ -116,3 +116,41 @@ def test_malformed_yaml(tmp_path):
 def test_missing_config_file_lists_configs():
     bad_input(cli('run', 'hold', '--robot', 'nope.yaml', '--duration', 0.1), "'nope.yaml' not found",
               'humanoid.yaml')
+
+
+def test_bench_wbc_prints_its_figures_as_json():
+    """`rotation-control bench wbc --json` on a short roll: per-tick and per-solve figures, each
+    solver's ratio to warm ProxQP, the QP sizes with and without tau, and the targets."""
+    import json
+    import subprocess
+    import sys
+    out = subprocess.run([sys.executable, '-m', 'rotation_control.cli', 'bench', 'wbc',
+                          '--duration', '0.5', '--json'], capture_output=True, text=True,
+                         timeout=300, check=True)
+    figures = json.loads(out.stdout)
+    assert figures['ticks'] == 30 and figures['tick']['n'] == 30
+    assert 0 <= figures['ticks_pass2_reused_pass1'] <= 30
+    assert set(figures['where_the_time_goes_median_ms']) == {'indices', 'context', 'build', 'solve'}
+    solvers = figures['qp_solve']
+    assert {'proxqp_warm', 'proxqp_cold', 'proxqp_sparse', 'quadprog', 'daqp',
+            'proxqp_warm_replay', 'proxqp_warm_replay_with_tau'} <= set(solvers)
+    assert solvers['proxqp_warm']['ratio_to_proxqp_warm'] == 1.0
+    for name, s in solvers.items():
+        assert s['median_ms'] > 0 and s['p99_ms'] >= s['median_ms'], name
+        assert s['ratio_to_proxqp_warm'] == s['median_ms'] / solvers['proxqp_warm']['median_ms']
+    sizes = figures['qp_size_median']
+    assert sizes['variables_with_tau'] - sizes['variables'] == 21   # the humanoid's joints
+    assert figures['targets_ms'] == {'median_tick': 1.0, 'p99_tick': 2.5}
+
+
+def test_bench_graph_real_time_factor_over_the_first_10_s():
+    """The lockstep figures' first-10-s real-time factor: 600 ticks of 1/60 s over their wall
+    time; None when the run had fewer ticks."""
+    from rotation_control.benchmarks.graph import _lockstep_figures
+    stats = {'real_time_factor': 4.0, 'ticks': 700, 'step_wall_s': [0.5 + 0.004 * i for i in range(700)],
+             'cpu_ms_per_tick': {}, 'exit_codes': {'control': 0}}
+    figures = _lockstep_figures(stats)
+    assert abs(figures['real_time_factor_first_10_s'] - 10.0 / 2.4) < 1e-9
+    assert figures['clean_exit']
+    stats['step_wall_s'] = stats['step_wall_s'][:600]
+    assert _lockstep_figures(stats)['real_time_factor_first_10_s'] is None

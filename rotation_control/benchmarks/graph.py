@@ -5,7 +5,9 @@ hardware node itself and written to its statistics file at exit:
 
 * lockstep at 60 Hz, one process per node: the per-tick pipeline latency (state published by the
   hardware -> estimator -> supervisor -> controller -> command back at the hardware) and the
-  real-time factor (simulated time over wall time, from the first command to shutdown);
+  real-time factor (simulated time over wall time, from the first command to shutdown; and over
+  the first 10 s of simulated time alone, the forward roll's test window: a long run of the roll
+  ends lying on the ground after about 15 s, where both supervisor passes solve every tick);
 * the same composed in one process (``composed:=true``: hardware, estimator, supervisor,
   controller and behavior manager; per-tick messages handed over in-process);
 * free-running at 200 Hz: the deadline-miss rate of the fixed-rate loop, and how often the
@@ -30,6 +32,7 @@ from rotation_control.benchmarks.timing import summarize
 NAME = 'graph'
 HELP = 'node graph: lockstep pipeline latency and real-time factor, 200 Hz deadline misses'
 LOCKSTEP_TARGET = 5.0      # x real time
+FIRST_SECONDS = 10.0       # s of simulated time: the forward roll's test window
 MISS_RATE_TARGET = 0.005   # fraction of ticks
 
 
@@ -168,10 +171,14 @@ class _Lines:
         pass
 
 
-def _lockstep_figures(stats):
+def _lockstep_figures(stats, rate=60.0):
     latency = [x * 1e-3 for x in stats.get('pipeline_latency_ms', [])]
+    walls = stats.get('step_wall_s', [])
+    ticks = int(FIRST_SECONDS * rate)
+    first = (FIRST_SECONDS / (walls[ticks] - walls[0])) if len(walls) > ticks else None
     return {
         'real_time_factor': stats.get('real_time_factor', 0.0),
+        f'real_time_factor_first_{FIRST_SECONDS:g}_s': first,
         'ticks': stats.get('ticks', 0),
         'safe_ticks': stats.get('ticks_safe', 0),
         'pipeline_latency': summarize(latency),
@@ -226,6 +233,9 @@ def run(args):
         'targets': {
             'lockstep_real_time_factor': LOCKSTEP_TARGET,
             'lockstep_met': best >= LOCKSTEP_TARGET,
+            f'lockstep_met_first_{FIRST_SECONDS:g}_s': max(
+                (f[f'real_time_factor_first_{FIRST_SECONDS:g}_s'] or 0.0)
+                for f in (lockstep, lockstep_composed)) >= LOCKSTEP_TARGET,
             'deadline_miss_rate': MISS_RATE_TARGET,
             'deadline_met': min(free_figures['deadline_miss_rate'],
                                 free_composed_figures['deadline_miss_rate'],

@@ -2,10 +2,14 @@
 
 A forward roll runs in MuJoCo; every tick is timed by stage — rotation indices, dynamics terms and
 contact points (pinocchio), QP assembly, ProxSuite solves (two supervisor passes) — and the
-pass-2 QPs are solved again by other solvers in the same process for comparison. The controller
-solves the QP with tau eliminated (control/torque_elimination.py); ``proxqp_warm_with_tau`` solves
-the same ticks' full QPs, x = (tau, gamma, a, lambda), warm-started in sequence, to show what that
-saves.
+pass-2 QPs are solved again by other solvers in the same process for comparison.
+
+``proxqp_warm`` is each solve as the controller makes it inside the loop (the torque-free QP of
+control/torque_elimination.py, including building it from the full one and expanding its
+solution). The replays solve the same ticks' QPs back to back, warm-started, with nothing else
+running in between (so caches stay warm): ``proxqp_warm_replay`` the torque-free QPs,
+``proxqp_warm_replay_with_tau`` the full ones, x = (tau, gamma, a, lambda): their ratio is what
+eliminating tau saves in the solver itself.
 """
 import time
 
@@ -105,14 +109,18 @@ def run(args):
             solver.solve(problem)
             times.append(time.perf_counter() - t0)
         per_solve[name] = times
+    # The same ticks replayed back to back by a fresh warm-started ProxQP: the QPs it solved,
+    # and (when tau is eliminated) the full QPs with tau, under the same conditions.
+    replays = {'proxqp_warm_replay': solved}
     if controller.eliminate_torques:
-        warm = ProxQpSolver()
-        times = []
-        for problem in problems:
+        replays['proxqp_warm_replay_with_tau'] = problems
+    for name, qps in replays.items():
+        warm, times = ProxQpSolver(), []
+        for problem in qps:
             t0 = time.perf_counter()
             warm.solve(problem)
             times.append(time.perf_counter() - t0)
-        per_solve['proxqp_warm_with_tau'] = times
+        per_solve[name] = times
     base = summarize(per_solve['proxqp_warm'])['median_ms']
     figures['qp_solve'] = {name: {**summarize(t), 'ratio_to_proxqp_warm':
                                   summarize(t)['median_ms'] / base}

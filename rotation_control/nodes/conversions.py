@@ -7,6 +7,7 @@ origin and angular velocity, both in the base frame, pinocchio's convention). St
 nanoseconds of simulated (or hardware) time so a tick is matched exactly across nodes.
 """
 import json
+import math
 
 import numpy as np
 import pinocchio as pin
@@ -73,10 +74,10 @@ def base_from_odometry(msg):
     """(q_base, shape (7,), v_base, shape (6,)) from nav_msgs/Odometry, quaternion normalised."""
     p, o = msg.pose.pose.position, msg.pose.pose.orientation
     lin, ang = msg.twist.twist.linear, msg.twist.twist.angular
-    quat = np.array([o.x, o.y, o.z, o.w])
-    norm = np.linalg.norm(quat)
-    quat = quat / norm if norm > 0 else np.array([0.0, 0.0, 0.0, 1.0])
-    return (np.concatenate([[p.x, p.y, p.z], quat]),
+    x, y, z, w = o.x, o.y, o.z, o.w
+    norm = math.sqrt(x * x + y * y + z * z + w * w)
+    quat = [x / norm, y / norm, z / norm, w / norm] if norm > 0 else [0.0, 0.0, 0.0, 1.0]
+    return (np.array([p.x, p.y, p.z, *quat]),
             np.array([lin.x, lin.y, lin.z, ang.x, ang.y, ang.z]))
 
 

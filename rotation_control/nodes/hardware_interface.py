@@ -77,6 +77,7 @@ class HardwareInterface(LifecycleNode):
         self.tick = 0
         self.counts = collections.Counter()
         self.latency = collections.deque(maxlen=100000)
+        self.step_walls = collections.deque(maxlen=100000)  # lockstep: wall time of each step [s]
         self.source = 'none'
         self._lock = threading.Lock()
         self._thread = None
@@ -279,6 +280,8 @@ class HardwareInterface(LifecycleNode):
 
     # -- lockstep ------------------------------------------------------------------------------
     def _step(self, tau, source):
+        if self.wall_start is not None:
+            self.step_walls.append(time.perf_counter() - self.wall_start)
         self._note_source(source, 1)
         self._apply(tau, source)
         self._publish_tick()
@@ -439,6 +442,8 @@ class HardwareInterface(LifecycleNode):
         figures.pop('driver', None)
         if self.latency:
             figures['pipeline_latency_ms'] = [round(x * 1e3, 4) for x in self.latency]
+        if self.step_walls:
+            figures['step_wall_s'] = [round(x, 6) for x in self.step_walls]
         durations = getattr(self, 'tick_durations', None)
         if durations:
             figures['tick_duration_ms'] = [round(x * 1e3, 4) for x in durations]

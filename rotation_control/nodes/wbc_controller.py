@@ -36,7 +36,7 @@ class WbcControllerNode(Node):
         self.last = None
         self.failures = 0
         subscribe_tick(self, self._on_tick, lambda ns: self.last and self.pub.publish(self.last),
-                       with_active=True, lazy_centroidal=self.step.qp is None)
+                       with_active=True, lazy_centroidal=True)   # unread when pass 1 is reused
 
     def _on_tick(self, ns, state, centroidal, excursion, active):
         reused = self.step.reused_first_pass
