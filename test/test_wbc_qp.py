@@ -11,7 +11,7 @@ from rotation_control.indices import centroidal_state
 from rotation_control.runner import Runner
 from rotation_control.sim import make_backend
 
-TOLERANCE = {'dynamics': 1e-6, 'friction': 1e-6, 'bounds': 1e-6}  # N, N m, rad/s^2
+TOLERANCE = {'dynamics': 1e-6, 'inequalities': 1e-6, 'bounds': 1e-6}  # N, N m; N; bounds' units
 
 
 @pytest.fixture(scope='module')
@@ -80,6 +80,7 @@ def test_the_qp_without_torques_has_the_full_qps_optimum(roll_qps):
             f_full, f = problem.objective(full.x), problem.objective(x)
             worst_obj = max(worst_obj, abs(f - f_full) / max(1.0, abs(f_full)))
             assert max(problem.residuals(x).values()) < 1e-6
+            assert max(reduced.residuals(solution.x).values()) < 1e-6   # effort rows included
     print(f'\nwithout vs with tau: max |dtau| {worst_tau:.2e} N m, rel. objective gap {worst_obj:.2e}')
     assert worst_obj < 1e-6
     assert worst_tau < 1e-3

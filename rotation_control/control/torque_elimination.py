@@ -18,24 +18,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotation_control.control.wbc_problem import QpMatrices
+
 
 @dataclass
-class TorqueFreeProblem:
-    """A :class:`~rotation_control.control.wbc_problem.WbcProblem` over y = (gamma, a, lambda).
+class TorqueFreeProblem(QpMatrices):
+    """The QP of a :class:`~rotation_control.control.wbc_problem.WbcProblem` over
+    y = (gamma, a, lambda): x without its leading tau block.
 
-    Same ProxSuite fields as the full problem (H, g, A, b, C, l, u, lb, ub); ``full`` is the problem
-    it came from; ``T`` and ``t0`` give the torques. y is x without its leading tau block.
+    ``full`` is the problem it came from; ``T`` and ``t0`` give the torques. Its inequalities
+    are the friction pyramid rows, then the effort limits on T y + t0.
     """
 
-    H: np.ndarray
-    g: np.ndarray
-    A: np.ndarray
-    b: np.ndarray
-    C: np.ndarray
-    l: np.ndarray
-    u: np.ndarray
-    lb: np.ndarray
-    ub: np.ndarray
     full: object
     T: np.ndarray
     t0: np.ndarray

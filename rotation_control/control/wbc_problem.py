@@ -48,8 +48,8 @@ class ControlContext:
 
 
 @dataclass
-class WbcProblem:
-    """A built QP: ProxSuite matrices plus the terms and context they came from."""
+class QpMatrices:
+    """A QP in ProxSuite's form: min 1/2 x^T H x + g^T x, A x = b, l <= C x <= u, lb <= x <= ub."""
 
     H: np.ndarray
     g: np.ndarray
@@ -60,22 +60,33 @@ class WbcProblem:
     u: np.ndarray
     lb: np.ndarray
     ub: np.ndarray
-    vars: QpVariables
-    terms: list
-    context: ControlContext
 
     def objective(self, x):
         """Value of 1/2 x^T H x + g^T x (the constant of the least squares dropped)."""
         return 0.5 * x @ self.H @ x + self.g @ x
 
     def residuals(self, x):
-        """Constraint violations of x: dynamics (max abs), inequality, bounds (max positive)."""
+        """Constraint violations of x: the equalities (Eq. 2, max abs), the inequalities and the
+        bounds (max positive)."""
         cx = self.C @ x
         return {
             'dynamics': float(np.abs(self.A @ x - self.b).max()) if self.b.size else 0.0,
-            'friction': float(np.maximum(cx - self.u, 0).max(initial=0.0)),
+            'inequalities': float(np.maximum(np.maximum(cx - self.u, self.l - cx), 0)
+                                  .max(initial=0.0)),
             'bounds': float(np.maximum(np.maximum(self.lb - x, x - self.ub), 0).max()),
         }
+
+
+@dataclass
+class WbcProblem(QpMatrices):
+    """A built QP over x = (tau, gamma, a, lambda), plus the terms and context it came from.
+
+    Its inequalities are the friction pyramid rows.
+    """
+
+    vars: QpVariables
+    terms: list
+    context: ControlContext
 
 
 def joint_acceleration_bounds(ctx, margin=None, horizon=None):
