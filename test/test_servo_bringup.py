@@ -243,7 +243,9 @@ def test_torque_comes_on_from_the_present_pose(bringup, robot):
     # The controller was answering long before: arming ticks only read (nothing is written).
     hw = bringup['hardware']
     assert hw['ticks_arming'] >= ARM_TICKS
-    assert hw['valid_commands'] >= ARM_TICKS + hw.get('command_age_0', 0)   # distinct ones
+    # distinct ones: the command of the tick that completes arming is applied on that tick (it
+    # is counted in command_age_0), so at least ARM_TICKS - 1 were only read
+    assert hw['valid_commands'] >= ARM_TICKS - 1 + hw.get('command_age_0', 0)
 
 
 def test_the_humanoid_stays_standing(bringup):
