@@ -83,3 +83,33 @@ def test_a_subscriber_elsewhere_gets_every_message_through_dds(context):
         outside.destroy_node()
     finally:
         other.try_shutdown()
+
+
+def test_stall_watch_prints_where_the_loop_is_held_up(capsys):
+    """StallWatch: a pass longer than the threshold is reported once with the spinning thread's
+    stack (here this test's own function), then its length when the loop comes round; a loop
+    that keeps coming round is never reported; a threshold that is not a number turns it off."""
+    import os
+    import time
+
+    from rotation_control.nodes.runtime import StallWatch
+    watch = StallWatch(0.05)
+    for _ in range(10):          # coming round every 10 ms: nothing to report
+        watch.beat()
+        time.sleep(0.01)
+    assert 'stall_watch' not in capsys.readouterr().err
+    watch.beat()
+    time.sleep(0.25)             # held up
+    watch.beat()
+    watch.stop()
+    err = capsys.readouterr().err
+    assert err.count('has not come round') == 1
+    assert 'test_stall_watch_prints_where_the_loop_is_held_up' in err and 'time.sleep(0.25)' in err
+    held = float(err.split('held up ')[1].split(' s')[0])
+    assert 0.2 < held < 1.0
+    os.environ['ROTATION_CONTROL_STALL_REPORT'] = 'soon'
+    try:
+        assert StallWatch.from_environment().threshold is None
+    finally:
+        del os.environ['ROTATION_CONTROL_STALL_REPORT']
+    assert 'not a number of seconds' in capsys.readouterr().err

@@ -34,8 +34,12 @@ ARM_TICKS = 60         # commands in time in a row before the first torque is wr
 # a command once (cause not found yet: not the QP, whose stand solves take at most 4 iterations;
 # it still happened with the in-process hand-over off and with the garbage collector's heap frozen
 # after start-up; it did not happen in 4 runs with composed:=false, so it is in how the composed
-# process spins its three nodes), and the robot then sagged on the damping fallback. The stale-command ages are
-# printed (command_age_k: ticks served by a command k ticks old).
+# process spins its three nodes), and the robot then sagged on the damping fallback. Since the
+# controller's pass 2 reuses the supervisor's pass 1 in the composed process, 8 runs showed no such
+# stall, but each one 3-tick gap (one tick each served by a command 1, 2 and 3 ticks old), which
+# the graph's 3 ticks would turn into a fallback tick. The stale-command ages are printed
+# (command_age_k: ticks served by a command k ticks old); ROTATION_CONTROL_STALL_REPORT=0.12 makes
+# every process print where its spin loop is when a pass takes longer (runtime.StallWatch).
 STALE_TICKS = 30
 
 

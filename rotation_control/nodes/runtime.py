@@ -56,7 +56,9 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
             loop = (SubscriptionLoop(nodes, intra_process=len(nodes) > 1 and intra_process())
                     if subscriptions_first else None)
             next_service = 0.0
+            watch = StallWatch.from_environment()
             while code == 0 and rclpy.ok() and not STOP.is_set():
+                watch.beat()
                 if loop is None:
                     executor.spin_once(timeout_sec=0.1)  # back in Python often for signals
                     continue
@@ -64,6 +66,7 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
                 if time.monotonic() >= next_service:  # services, timers, anything else
                     executor.spin_once(timeout_sec=0.0)
                     next_service = time.monotonic() + SERVICE_PERIOD
+            watch.stop()
         except (KeyboardInterrupt, ExternalShutdownException):
             pass
         finally:
@@ -262,6 +265,60 @@ class IntraProcess:
 
 
 STOP = threading.Event()
+
+
+class StallWatch:
+    """Reports where the spin loop is when one pass takes longer than `threshold` [s].
+
+    A thread looks every threshold / 4; when the loop has not come round for `threshold`, it
+    prints the spinning thread's stack to stderr once, and the stall's length when the loop is
+    back. Off unless ``ROTATION_CONTROL_STALL_REPORT`` gives a threshold (e.g. ``0.15``): a tool
+    for finding what holds a control process up, whose output goes to the node's log.
+    """
+
+    def __init__(self, threshold=None):
+        self.threshold = threshold
+        self.last = time.monotonic()
+        self.ident = threading.get_ident()
+        self._stop = threading.Event()
+        self._reported = None
+        if threshold:
+            threading.Thread(target=self._watch, daemon=True, name='stall_watch').start()
+
+    @classmethod
+    def from_environment(cls):
+        import os
+        value = os.environ.get('ROTATION_CONTROL_STALL_REPORT', '')
+        try:
+            return cls(float(value) if value else None)
+        except ValueError:
+            print(f'ROTATION_CONTROL_STALL_REPORT={value!r} is not a number of seconds; '
+                  f'stall reports are off', file=sys.stderr)
+            return cls(None)
+
+    def beat(self):
+        """The loop came round."""
+        now = time.monotonic()
+        if self._reported is not None:
+            print(f'stall_watch: the spin loop was held up {now - self._reported:.3f} s',
+                  file=sys.stderr, flush=True)
+            self._reported = None
+        self.last = now
+
+    def stop(self):
+        self._stop.set()
+
+    def _watch(self):
+        import traceback
+        while not self._stop.wait(self.threshold / 4):
+            last = self.last
+            if self._reported is None and time.monotonic() - last > self.threshold:
+                frame = sys._current_frames().get(self.ident)
+                stack = ''.join(traceback.format_stack(frame)) if frame else '(no frame)'
+                print(f'stall_watch: the spin loop has not come round for '
+                      f'{time.monotonic() - last:.3f} s; it is in:\n{stack}',
+                      file=sys.stderr, flush=True)
+                self._reported = last
 
 
 def _interrupt(signum, frame):
