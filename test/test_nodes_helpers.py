@@ -98,6 +98,26 @@ def test_leg_imu_estimator_recovers_a_standing_base(robot):
     np.testing.assert_allclose(ve, 0.0, atol=1e-9)
 
 
+def test_leg_imu_estimator_does_not_jump_when_another_corner_of_the_foot_is_lowest(robot):
+    """Standing flat, a tiny ankle roll back and forth makes one edge of the foot the lowest,
+    then the other: the foot rocks, the base barely moves. The estimate must follow that (the
+    lowest point that rests on the ground changed, so it is re-anchored), not jump by the
+    foot's width (the graph test saw 7 cm for one tick when the anchor was the geometry)."""
+    from rotation_control.estimation import LegImuEstimator
+    q = robot.standing_configuration('stand')
+    ankle = robot.joint_index('l_ankle_roll')
+    est = LegImuEstimator(robot)
+    positions = []
+    for k, eps in enumerate([0.0, 1e-4, -1e-4, 1e-4, -1e-4]):
+        qj = q[7:].copy()
+        qj[ankle] += eps
+        qe, _ = est.update(k * 16_666_667, qj, np.zeros(robot.na), q[3:7], np.zeros(3),
+                           np.array([0.0, 0.0, 9.81]))
+        positions.append(qe[:3])
+    steps = np.abs(np.diff(positions, axis=0)).max()
+    assert steps < 1e-3, f'the base estimate jumped {steps * 1e3:.1f} mm'
+
+
 def test_leg_imu_estimator_is_ballistic_in_free_fall(robot):
     """Reading zero specific force, the base falls at g."""
     from rotation_control.estimation import LegImuEstimator

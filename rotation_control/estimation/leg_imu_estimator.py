@@ -2,9 +2,11 @@
 
 Orientation and angular velocity come from the IMU. On the ground (the accelerometer reads more
 than ``flight_accel`` of specific force) the lowest candidate contact is taken to rest on the
-ground plane z = 0 without slipping: it fixes the base height, and while the same geometry stays
-the lowest its horizontal position stays put (leg odometry); the linear velocity is the change of
-position over the tick. In flight (free fall reads ~0) the base follows a ballistic arc. Frames:
+ground plane z = 0 without slipping: it fixes the base height, and while the same point (a corner
+of a box, a sphere's lowest point) stays the lowest its horizontal position stays put (leg
+odometry); when another point becomes the lowest it is anchored where it is, so a foot rocking
+from edge to edge moves the estimate by what the base moved, not by the foot's width. The linear
+velocity is the change of position over the tick. In flight (free fall reads ~0) the base follows a ballistic arc. Frames:
 world = odom (REP-105), twist in the base frame, as in the core's v.
 """
 import numpy as np
@@ -26,15 +28,24 @@ class LegImuEstimator:
         self.contacts = [c for c in robot.contacts if not c.is_head]
         self.p = None
         self.v_world = np.zeros(3)
-        self.anchor = None  # (contact index, world xy of its lowest point)
+        self.anchor = None  # ((contact index, corner), world xy of that point)
         self.last_ns = None
         self.in_flight = False
 
     def _lowest(self, q):
+        """((geometry, corner), point): the lowest corner of any candidate, or a sphere's lowest
+        point, relative to the base origin in world axes."""
         pin.forwardKinematics(self.robot.model, self.robot.data, q)
-        points = [c.lowest_point(self.robot.data.oMi[c.joint_id]) for c in self.contacts]
-        k = int(np.argmin([pt[2] for pt in points]))
-        return k, points[k]
+        best = None
+        for k, c in enumerate(self.contacts):
+            frame = self.robot.data.oMi[c.joint_id] * c.placement
+            pts = frame.rotation @ c.corners_local().T + frame.translation[:, None]
+            if c.kind == 'sphere':
+                pts = pts - np.array([[0.0], [0.0], [c.size[0]]])
+            i = int(np.argmin(pts[2]))
+            if best is None or pts[2, i] < best[1][2]:
+                best = ((k, i), pts[:, i])
+        return best
 
     def update(self, ns, joint_q, joint_v, quat_xyzw, gyro, specific_force):
         """Estimate (q, v) at stamp `ns` [ns]; shapes (nq,), (nv,), pinocchio conventions."""
@@ -49,7 +60,9 @@ class LegImuEstimator:
             self.v_world = self.v_world + g * dt
             self.anchor = None
         else:
-            k, rel = self._lowest(q)  # lowest point relative to the base origin, world axes
+            # the lowest point (which corner of which geometry) and where it is relative to the
+            # base origin, world axes; a new lowest point is anchored where it is now
+            k, rel = self._lowest(q)
             if self.anchor is None or self.anchor[0] != k or self.p is None:
                 xy = (rel[:2] if self.p is None else self.p[:2] + rel[:2])
                 self.anchor = (k, np.array(xy))
