@@ -46,6 +46,7 @@ def topics():
         'excursion': (Vector3Stamped, '/rotation_indices/excursion', qos.STATE),
         'active': (String, '/active_contacts', qos.STATE),
         'applied': (JointState, '/hardware_interface/applied_command', qos.STATE),
+        'commands': (JointState, '/joint_commands', qos.STATE),
         'diag': (DiagnosticArray, '/diagnostics', qos.DIAGNOSTICS),
         'description': (String, '/robot_description', qos.LATCHED),
     }
@@ -120,6 +121,20 @@ def test_tf_places_every_link_and_the_base_where_odom_says(graph):
             assert (tr.x, tr.y, tr.z) == (p.x, p.y, p.z)
             checked += 1
     assert checked > 0, 'no /tf stamp matched an /odom stamp'
+
+
+def test_joint_commands_carry_position_and_velocity_targets(graph):
+    """/joint_commands: torques, and for servos that close their own loop a position and a
+    velocity per joint; `hold` has no QP, so its targets are its reference pose at rest."""
+    from rotation_control.model import RobotModel
+    _, _, probe = graph
+    robot = RobotModel.load()
+    wait_for(lambda: len(probe.get('commands')) > 10, 30, what='/joint_commands')
+    for _, msg in probe.get('commands')[-10:]:
+        assert list(msg.name) == list(robot.joint_names)
+        assert len(msg.effort) == len(msg.position) == len(msg.velocity) == robot.na
+        np.testing.assert_allclose(msg.position, robot.pose('crouch'), atol=1e-12)
+        np.testing.assert_array_equal(msg.velocity, 0.0)
 
 
 def assert_odom_matches_the_runner(odom):

@@ -98,6 +98,30 @@ def test_eliminating_torques_needs_the_joint_rows_of_eq_2(roll_qps):
         eliminate_torques(replace(problem, A=A))
 
 
+def test_position_and_velocity_targets_are_the_planned_step(robot, roll_qps):
+    """The servo targets of each tick: v + h a and q + h (v + h a) from the QP's accelerations,
+    within the joint limits; a failed tick holds the present angles at rest."""
+    for problem, solution, out in roll_qps:
+        ctx = problem.context
+        a = solution.x[ctx.vars.a][6:]
+        np.testing.assert_allclose(out.velocity, ctx.v[6:] + ctx.dt * a, atol=1e-9)
+        expected = np.clip(ctx.q[7:] + ctx.dt * out.velocity, robot.lower, robot.upper)
+        np.testing.assert_allclose(out.position, expected, atol=1e-12)
+        assert np.all(out.position >= robot.lower) and np.all(out.position <= robot.upper)
+    controller = WholeBodyController(robot, solver=ProxQpSolver(max_iter=0, warm_max_iter=0))
+    q = robot.standing_configuration('stand')
+    q[7] = robot.upper[0] + 0.3   # past a limit: held at the limit, never commanded beyond it
+    q[8] = np.nan
+    out = controller.compute(q, np.zeros(robot.nv), centroidal_state(robot, np.nan_to_num(q),
+                                                                     np.zeros(robot.nv)),
+                             np.eye(3), Targets(pose=robot.pose('stand')))
+    assert not out.ok
+    assert out.position[0] == robot.upper[0]
+    assert np.isfinite(out.position[1]) and robot.lower[1] <= out.position[1] <= robot.upper[1]
+    np.testing.assert_array_equal(out.position[2:], q[9:])
+    np.testing.assert_array_equal(out.velocity, 0.0)
+
+
 def test_supervisor_never_offers_the_head_and_keeps_only_loaded_contacts(robot, roll_qps):
     """Pass 2 uses only non-head contacts whose pass-1 force or torque cleared a threshold."""
     head = [k for k, c in enumerate(robot.contacts) if c.is_head]

@@ -53,6 +53,10 @@ class ControllerOutput:
         solutions: the QpSolution of each pass.
         problem: the pass-2 (or failing) WbcProblem, for inspection and failure reports.
         message: why the fallback was taken.
+        position: joint angles the QP expects after the step, q + h (v + h a), within the joint
+            limits [rad], shape (na,): the target of servos that close their own position loop
+            (the present angles on a fallback: hold).
+        velocity: joint rates after the step, v + h a [rad/s], shape (na,) (zero on a fallback).
     """
 
     tau: np.ndarray
@@ -63,6 +67,8 @@ class ControllerOutput:
     solutions: list = field(default_factory=list)
     problem: object = None
     message: str = ''
+    position: np.ndarray = None
+    velocity: np.ndarray = None
 
 
 class WholeBodyController:
@@ -168,12 +174,12 @@ class WholeBodyController:
         chosen by a supervisor elsewhere, e.g. the contact_supervisor node) only the second runs.
         """
         if not (np.all(np.isfinite(q)) and np.all(np.isfinite(v))):
-            return self._fallback(np.nan_to_num(v), None, [], 'non-finite state')
+            return self._fallback(np.nan_to_num(v), None, [], 'non-finite state', q)
         if active is None:
             ctx, problem, first, active = self.first_pass(q, v, centroidal, excursion_rotation,
                                                           targets)
             if not first.found:
-                return self._fallback(v, problem, [first], f'pass 1: {first.status}')
+                return self._fallback(v, problem, [first], f'pass 1: {first.status}', q)
             return self.second_pass(ctx, active, problem, first)
         return self.second_pass(self.context(q, v, centroidal, excursion_rotation, targets), active)
 
@@ -193,18 +199,22 @@ class WholeBodyController:
             problem, second = self.solve(ctx2)
         solutions.append(second)
         if not second.found:
-            return self._fallback(ctx.v, problem, solutions, f'pass 2: {second.status}')
+            return self._fallback(ctx.v, problem, solutions, f'pass 2: {second.status}', ctx.q)
         tau = second.x[ctx2.vars.tau]
         if not np.all(np.isfinite(tau)):
-            return self._fallback(ctx.v, problem, solutions, 'non-finite torques')
+            return self._fallback(ctx.v, problem, solutions, 'non-finite torques', ctx.q)
         geometry_forces = np.zeros((len(self.robot.contacts), 3))
         np.add.at(geometry_forces, ctx2.points.geometry, self.point_forces_world(ctx2, second.x))
+        # the step the QP planned (semi-implicit Euler, as its zero-work and limit rows assume)
+        velocity = ctx.v[6:] + self.dt * second.x[ctx2.vars.joint_a]
+        position = np.clip(ctx.q[7:] + self.dt * velocity, self.robot.lower, self.robot.upper)
         return ControllerOutput(
             tau=np.clip(tau, -self.robot.effort_limit, self.robot.effort_limit), ok=True,
             active=list(active), contact_forces=geometry_forces,
-            gamma=float(second.x[ctx2.vars.gamma]), solutions=solutions, problem=problem)
+            gamma=float(second.x[ctx2.vars.gamma]), solutions=solutions, problem=problem,
+            position=position, velocity=velocity)
 
-    def _fallback(self, v, problem, solutions, message):
+    def _fallback(self, v, problem, solutions, message, q=None):
         self.failures += 1
         tau = np.clip(-self.config['fallback_damping'] * v[6:], -self.robot.effort_limit,
                       self.robot.effort_limit)
@@ -212,4 +222,16 @@ class WholeBodyController:
         return ControllerOutput(tau=tau, ok=False, active=[],
                                 contact_forces=np.zeros((len(self.robot.contacts), 3)), gamma=0.0,
                                 solutions=solutions, problem=problem,
-                                message=f'QP failed ({message}); applied joint damping')
+                                message=f'QP failed ({message}); applied joint damping',
+                                position=hold_position(self.robot, q),
+                                velocity=np.zeros(self.robot.na))
+
+
+def hold_position(robot, q):
+    """Joint targets that hold where the robot is: its present angles within the limits (where
+    finite; the middle of the range where not, or without a state)."""
+    middle = 0.5 * (robot.lower + robot.upper)
+    if q is None:
+        return middle
+    angles = np.asarray(q, dtype=float)[7:]
+    return np.clip(np.where(np.isfinite(angles), angles, middle), robot.lower, robot.upper)

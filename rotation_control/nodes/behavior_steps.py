@@ -14,6 +14,7 @@ the excursion orientation, bit for bit); anything else computes afresh.
 """
 import numpy as np
 
+from rotation_control.control.wbc_controller import hold_position
 from rotation_control.indices import AngularExcursion
 from rotation_control.nodes.conversions import quat_to_matrix
 
@@ -40,6 +41,7 @@ class BehaviorStep:
         self.names = self.robot.contact_names
         self.last_ok = True
         self.reused_first_pass = 0   # second passes that started from this tick's first pass
+        self.targets = None          # (position, velocity) of the last command
         self._heights = None
         self._first = None           # (inputs, targets, ctx, problem, solution) of the last pass 1
 
@@ -58,8 +60,17 @@ class BehaviorStep:
         return [self.names[k] for k in active]
 
     def command(self, state, centroidal, excursion, active):
-        """Joint torques [N m], shape (na,), using only the contacts named in `active`."""
+        """Joint torques [N m], shape (na,), using only the contacts named in `active`.
+
+        ``self.targets`` is then (position [rad], velocity [rad/s]) for servos that close their
+        own loop: the QP's joint state after the step, or, for behaviors without a QP, their
+        reference pose (else the present angles) at rest.
+        """
         if self.qp is None:
+            reference = getattr(self.behavior, 'reference', None)
+            position = (hold_position(self.robot, state.q) if reference is None
+                        else np.clip(reference, self.robot.lower, self.robot.upper))
+            self.targets = (position, np.zeros(self.robot.na))
             return self.behavior.command(state, centroidal, excursion)
         keep = [self.names.index(n) for n in active if n in self.names]
         first, self._first = self._first, None
@@ -73,6 +84,7 @@ class BehaviorStep:
             out = self.qp.compute(state.q, state.v, centroidal, excursion.rotation, targets,
                                   active=keep)
         self.last_ok = out.ok
+        self.targets = (out.position, out.velocity)
         return out.tau
 
     def _touching(self, q, touch_height):

@@ -2,8 +2,10 @@
 
 Waits for ``/joint_states``, ``/odom``, the excursion and ``/active_contacts`` of one tick, runs
 the behavior's controller with that contact set (the QP's second pass) and publishes a
-sensor_msgs/JointState whose ``effort`` holds the torques [N m] and whose stamp is the tick's, so
-the hardware applies it to exactly that tick.
+sensor_msgs/JointState whose ``effort`` holds the torques [N m], ``position`` and ``velocity`` the
+joint state the QP planned for the end of the step (q + h (v + h a) within the limits [rad],
+v + h a [rad/s]: the targets of servos that close their own loop), and whose stamp is the tick's,
+so the hardware applies it to exactly that tick.
 """
 import sys
 
@@ -48,7 +50,8 @@ class WbcControllerNode(Node):
             self.failures += 1
             self.get_logger().warning('QP failed: joint damping commanded',
                                       throttle_duration_sec=1.0)
-        self.last = cv.joint_state(ns, self.robot.joint_names, (), (), tau)
+        position, velocity = self.step.targets
+        self.last = cv.joint_state(ns, self.robot.joint_names, position, velocity, tau)
         self.pub.publish(self.last)
 
 
