@@ -15,14 +15,10 @@ import numpy as np
 import pytest
 
 from test_graph_support import (Probe, Processes, diagnostics_values, launcher_pids, log_text,
-                                next_domain, wait_for)
+                                next_domain, stamp_of, wait_for)
 
 STARTUP = 90  # s: five Python processes importing pinocchio and MuJoCo on a busy 2-core machine
 TICK_NS = 16_666_667  # 1/60 s
-
-
-def stamp_of(msg):
-    return msg.header.stamp.sec * 10 ** 9 + msg.header.stamp.nanosec
 
 
 def launch(procs, *assignments):

@@ -25,6 +25,11 @@ def next_domain():
     return DOMAINS[(os.getpid() * 17 + next(_counter)) % len(DOMAINS)]
 
 
+def stamp_of(msg):
+    """Integer nanoseconds of a message's header stamp."""
+    return msg.header.stamp.sec * 10 ** 9 + msg.header.stamp.nanosec
+
+
 def ros_env(domain):
     """Environment for a child process on `domain`, loopback only."""
     env = dict(os.environ)

@@ -10,16 +10,12 @@ import numpy as np
 import pytest
 
 from test_graph_support import (Probe, Processes, diagnostics_values, log_text, next_domain,
-                                wait_for)
+                                stamp_of, wait_for)
 
 pytest.importorskip('casadi')
 
 STARTUP = 60   # s: importing pinocchio and casadi, building and solving IPOPT, on a busy machine
 STAGES = ['takeoff', 'flight', 'landing', 'done']
-
-
-def stamp_of(msg):
-    return msg.header.stamp.sec * 10 ** 9 + msg.header.stamp.nanosec
 
 
 def topics():

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from test_graph_support import (Probe, Processes, diagnostics_values, log_text, next_domain,
-                                wait_for)
+                                stamp_of, wait_for)
 
 TIMEOUT = 0.4  # s, the node's command_timeout
 
@@ -35,10 +35,6 @@ def hardware(tmp_path_factory):
     finally:
         probe.close()
         procs.stop_all()
-
-
-def stamp_of(msg):
-    return msg.header.stamp.sec * 10 ** 9 + msg.header.stamp.nanosec
 
 
 def command(msg, effort, names=None, stamp=None):

@@ -6,12 +6,11 @@ ground plane z = 0 without slipping: it fixes the base height, and while the sam
 of a box, a sphere's lowest point) stays the lowest its horizontal position stays put (leg
 odometry); when another point becomes the lowest it is anchored where it is, so a foot rocking
 from edge to edge moves the estimate by what the base moved, not by the foot's width. The linear
-velocity is the change of position over the tick. In flight (free fall reads ~0) the base follows a ballistic arc. Frames:
-world = odom (REP-105), twist in the base frame, as in the core's v.
+velocity is the change of position over the tick. In flight (free fall reads ~0) the base follows
+a ballistic arc. Frames: world = odom (REP-105), twist in the base frame, as in the core's v.
 """
 import numpy as np
 import pinocchio as pin
-
 
 
 class LegImuEstimator:
@@ -36,16 +35,9 @@ class LegImuEstimator:
         """((geometry, corner), point): the lowest corner of any candidate, or a sphere's lowest
         point, relative to the base origin in world axes."""
         pin.forwardKinematics(self.robot.model, self.robot.data, q)
-        best = None
-        for k, c in enumerate(self.contacts):
-            frame = self.robot.data.oMi[c.joint_id] * c.placement
-            pts = frame.rotation @ c.corners_local().T + frame.translation[:, None]
-            if c.kind == 'sphere':
-                pts = pts - np.array([[0.0], [0.0], [c.size[0]]])
-            i = int(np.argmin(pts[2]))
-            if best is None or pts[2, i] < best[1][2]:
-                best = ((k, i), pts[:, i])
-        return best
+        corners = [c.lowest_corner(self.robot.data.oMi[c.joint_id]) for c in self.contacts]
+        k = int(np.argmin([point[2] for _, point in corners]))
+        return (k, corners[k][0]), corners[k][1]
 
     def update(self, ns, joint_q, joint_v, quat_xyzw, gyro, specific_force):
         """Estimate (q, v) at stamp `ns` [ns]; shapes (nq,), (nv,), pinocchio conventions."""

@@ -43,9 +43,15 @@ class ContactGeometry:
             world_from_joint: placement of the moving joint in the world (``pin.SE3``).
             up: unit vector of the world's vertical.
         """
+        return self.lowest_corner(world_from_joint, up)[1]
+
+    def lowest_corner(self, world_from_joint, up=np.array([0.0, 0.0, 1.0])):
+        """(index into ``corners_local()``, world point) of the lowest point along ``up``: a box's
+        lowest corner, or a sphere's lowest point (index 0)."""
         frame = world_from_joint * self.placement
         pts = frame.rotation @ self.corners_local().T + frame.translation[:, None]
-        lowest = pts[:, int(np.argmin(up @ pts))]
+        i = int(np.argmin(up @ pts))
+        lowest = pts[:, i]
         if self.kind == 'sphere':
             lowest = lowest - self.size[0] * up
-        return lowest
+        return i, lowest

@@ -43,7 +43,7 @@ class BehaviorStep:
         self.reused_first_pass = 0   # second passes that started from this tick's first pass
         self.targets = None          # (position, velocity) of the last command
         self._heights = None
-        self._first = None           # (inputs, targets, ctx, problem, solution) of the last pass 1
+        self._first = None           # (inputs, ctx, problem, solution) of the last pass 1
 
     def active_contacts(self, state, centroidal, excursion, touch_height=None):
         """Names of the contacts the controller may use this tick.
@@ -56,7 +56,7 @@ class BehaviorStep:
         targets = self.behavior.targets(state, centroidal, excursion)
         ctx, problem, first, active = self.qp.first_pass(state.q, state.v, centroidal,
                                                          excursion.rotation, targets)
-        self._first = (_inputs(state, excursion), targets, ctx, problem, first)
+        self._first = (_inputs(state, excursion), ctx, problem, first)
         return [self.names[k] for k in active]
 
     def command(self, state, centroidal, excursion, active):
@@ -76,7 +76,7 @@ class BehaviorStep:
         first, self._first = self._first, None
         if (first is not None and np.all(np.isfinite(state.q)) and np.all(np.isfinite(state.v))
                 and _same_inputs(first[0], _inputs(state, excursion))):
-            _, _, ctx, problem, solution = first
+            _, ctx, problem, solution = first
             self.reused_first_pass += 1
             out = self.qp.second_pass(ctx, keep, problem, solution)
         else:
