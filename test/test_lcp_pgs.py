@@ -6,7 +6,7 @@ import pytest
 from rotation_control.sim.lcp import dynamics, pgs
 from rotation_control.sim.lcp.contacts import RobotPoints
 from rotation_control.sim.lcp.exact import enumerate_solutions
-from rotation_control.sim.lcp.kinematics import JointTree
+from rotation_control.model.joint_tree import JointTree
 from rotation_control.sim.lcp.rows import contact_rows
 
 H = 1 / 60

@@ -32,7 +32,7 @@ from rotation_control.sim.backend import (DEFAULT_CONTROL_DT, ContactForces, Sim
 from rotation_control.sim.lcp import kernel
 from rotation_control.sim.lcp.contacts import (RobotBoxes, RobotPoints, TerrainArrays,
                                                 detect_edges)
-from rotation_control.sim.lcp.kinematics import JointTree
+from rotation_control.model.joint_tree import JointTree
 from rotation_control.sim.terrain import flat
 
 MAX_SPEED = 1e3  # [m/s] or [rad/s]; a generalized velocity beyond this is a blow-up

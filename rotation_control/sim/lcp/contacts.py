@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotation_control.sim.lcp._jit import njit
+from rotation_control._jit import njit
 from rotation_control.sim.terrain import Box, Heightfield, Plane
 
 _SIGNS = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)],

@@ -9,7 +9,7 @@ is implicit so it can only remove energy at any h. M~ is factored once per step 
 """
 import numpy as np
 
-from rotation_control.sim.lcp._jit import njit
+from rotation_control._jit import njit
 
 
 @njit

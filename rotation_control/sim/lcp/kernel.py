@@ -8,10 +8,10 @@ starts, and the split-impulse pseudo-velocity.
 """
 import numpy as np
 
-from rotation_control.sim.lcp._jit import njit
+from rotation_control._jit import njit
 from rotation_control.sim.lcp.contacts import detect, detect_edges, points_in_world
 from rotation_control.sim.lcp.dynamics import factor, free_velocity, solve_rows
-from rotation_control.sim.lcp.kinematics import joint_placements
+from rotation_control.model.joint_tree import joint_placements
 from rotation_control.sim.lcp.pgs import pgs_sweeps
 from rotation_control.sim.lcp.rows import contact_rows, limit_rows, stack_rows
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rotation_control.sim.lcp._jit import njit
+from rotation_control._jit import njit
 
 
 @dataclass(frozen=True)

@@ -18,7 +18,7 @@ A candidate is kept when it can touch within the step: phi < slop + 1.5 h max(0,
 """
 import numpy as np
 
-from rotation_control.sim.lcp._jit import njit
+from rotation_control._jit import njit
 
 
 @njit

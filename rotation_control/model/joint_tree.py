@@ -1,9 +1,10 @@
 """Forward kinematics of a pinocchio tree as flat arrays, compiled (joint placements in the world).
 
 Reading ``data.oMi`` element by element costs microseconds per joint from Python, more than the
-whole dynamics; the simulator therefore runs the same recursion over arrays taken once from the
-model:  world_from_joint[j] = world_from_joint[parent[j]] * joint_placement[j] * motion_j(q).
-``test_lcp_kinematics.py`` checks it against pinocchio's ``forwardKinematics``.
+whole dynamics; the LCP simulator and the controller's contact points therefore run the same
+recursion over arrays taken once from the model:
+world_from_joint[j] = world_from_joint[parent[j]] * joint_placement[j] * motion_j(q).
+``test_joint_tree.py`` checks it against pinocchio's ``forwardKinematics``.
 """
 from dataclasses import dataclass
 
@@ -11,7 +12,7 @@ import numpy as np
 import pinocchio as pin
 
 from rotation_control.errors import ModelError
-from rotation_control.sim.lcp._jit import njit
+from rotation_control._jit import njit
 
 UNIVERSE, FREE_FLYER, REVOLUTE, PRISMATIC = 0, 1, 2, 3
 _AXES = {'X': (1.0, 0.0, 0.0), 'Y': (0.0, 1.0, 0.0), 'Z': (0.0, 0.0, 1.0)}
@@ -57,8 +58,9 @@ class JointTree:
             elif name in ('JointModelPX', 'JointModelPY', 'JointModelPZ'):
                 kind[j], axis[j] = PRISMATIC, _AXES[name[-1]]
             else:
-                raise ModelError(f"joint '{model.names[j]}' is a {name}; the LCP simulator "
-                                 'handles one free flyer and revolute or prismatic joints')
+                raise ModelError(f"joint '{model.names[j]}' is a {name}; JointTree (the LCP "
+                                 'simulator, contact points) handles one free flyer and '
+                                 'revolute or prismatic joints')
         support = np.zeros((nj, model.nv))
         for j in range(1, nj):
             for s in model.supports[j]:

@@ -3,7 +3,7 @@ import numpy as np
 import pinocchio as pin
 
 from rotation_control.sim.lcp.contacts import RobotPoints, TerrainArrays
-from rotation_control.sim.lcp.kinematics import JointTree, pinocchio_placements
+from rotation_control.model.joint_tree import JointTree, pinocchio_placements
 from rotation_control.sim.lcp.rows import contact_rows
 from rotation_control.sim.terrain import Box, Plane, Terrain
 
