@@ -130,7 +130,8 @@ def test_bench_wbc_prints_its_figures_as_json():
     figures = json.loads(out.stdout)
     assert figures['ticks'] == 30 and figures['tick']['n'] == 30
     assert 0 <= figures['ticks_pass2_reused_pass1'] <= 30
-    assert set(figures['where_the_time_goes_median_ms']) == {'indices', 'context', 'build', 'solve'}
+    assert set(figures['where_the_time_goes_median_ms']) == {
+        'indices', 'targets', 'context', 'build', 'solve', 'select', 'output'}
     solvers = figures['qp_solve']
     assert {'proxqp_warm', 'proxqp_cold', 'proxqp_sparse', 'quadprog', 'daqp',
             'proxqp_warm_replay', 'proxqp_warm_replay_with_tau'} <= set(solvers)

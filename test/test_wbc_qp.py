@@ -1,4 +1,6 @@
 """The whole-body QP: constraint residuals on a recorded roll, a second solver, static stance, fallback."""
+from dataclasses import replace
+
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -131,7 +133,7 @@ def test_supervisor_never_offers_the_head_and_keeps_only_loaded_contacts(robot, 
 
 
 def test_supervisor_selection_matches_a_per_geometry_loop(robot):
-    """The vectorized inclusion test against a plain loop over geometries, points in any order."""
+    """The compiled inclusion test against a plain loop over geometries, points in any order."""
     from rotation_control.control.contact_points import ContactPoints
     from rotation_control.control.contact_supervisor import ContactSupervisor
     rng = np.random.default_rng(3)
@@ -240,7 +242,7 @@ def test_contact_point_jacobians_match_finite_differences(robot):
     def points(qq):
         data = robot.model.createData()
         pin.computeAllTerms(robot.model, data, qq, v)
-        return finder.find(data, boxes, margin=10.0)
+        return finder.find(qq, data, boxes, margin=10.0)
 
     p0 = points(q)
     p1 = points(pin.integrate(robot.model, q, v * h))
@@ -261,7 +263,7 @@ def test_sphere_contact_jacobian_is_the_material_point(robot):
     v = rng.normal(size=robot.nv)
     data = robot.model.createData()
     pin.computeAllTerms(robot.model, data, q, v)
-    pts = ContactPointFinder(robot).find(data, spheres, margin=10.0)
+    pts = ContactPointFinder(robot).find(q, data, spheres, margin=10.0)
     pin.forwardKinematics(robot.model, data, q, v)
     for k, p, J in zip(pts.geometry, pts.positions, pts.jacobians):
         c = robot.contacts[k]
@@ -284,3 +286,131 @@ def test_split_passes_equal_the_combined_tick(robot, roll_qps):
     split = controller.compute(*args, active=active)
     assert combined.ok and split.ok and active == combined.active
     np.testing.assert_allclose(split.tau, combined.tau, atol=1e-5)
+
+
+def _same_qp(a, b, rtol=1e-12):
+    """Every matrix of two QpMatrices equal to rounding (infinite bounds where the other's are)."""
+    for key in ('H', 'g', 'A', 'b', 'C', 'l', 'u', 'lb', 'ub'):
+        x, y = getattr(a, key), getattr(b, key)
+        assert x.shape == y.shape, key
+        np.testing.assert_array_equal(np.isinf(x), np.isinf(y), err_msg=key)
+        finite = np.isfinite(y)
+        scale = max(1.0, float(np.abs(y[finite]).max(initial=0.0)))
+        np.testing.assert_allclose(x[finite], y[finite], rtol=0, atol=rtol * scale, err_msg=key)
+
+
+def test_compiled_assembly_equals_the_term_by_term_qp(roll_qps):
+    """The controller's compiled torque-free QP (control/torque_free_assembly) is the QP that the
+    objectives' terms give, built term by term and by eliminating tau from the full QP, on every
+    tick of a recorded roll, both passes."""
+    from rotation_control.control.torque_elimination import (build_torque_free_problem,
+                                                              eliminate_torques)
+    from rotation_control.control.wbc_problem import build_problem
+    checked = 0
+    for _, _, out in roll_qps:
+        qp = out.qp
+        ctx = replace(qp.context, fixed=None)
+        _same_qp(qp, build_torque_free_problem(ctx, qp.objectives))
+        _same_qp(qp, eliminate_torques(build_problem(replace(ctx, fixed=None), qp.objectives)))
+        np.testing.assert_array_equal(qp.T, eliminate_torques(qp.full).T)
+        checked += 1
+    assert checked == len(roll_qps)
+
+
+def test_assembler_falls_back_to_the_terms_for_other_objectives(robot, roll_qps):
+    """Per-joint pose weights are not the compiled kernel's: the term-by-term builder is used,
+    and its QP still solves to the same optimum as the full one."""
+    from rotation_control.control.wbc_controller import load_config
+    cfg = load_config({'pose': {'weight': [1.0] * robot.na}})
+    controller = WholeBodyController(robot, cfg)
+    assert not controller.assembler.compiled
+    assert make_behavior('forward_roll', robot).controller.assembler.compiled
+    ctx = replace(roll_qps[30][2].qp.context, fixed=None)
+    qp = controller.build(ctx)
+    full = ProxQpSolver().solve(qp.full)
+    reduced = controller.solve_problem(qp)
+    assert full.found and reduced.found
+    np.testing.assert_allclose(reduced.x[ctx.vars.tau], full.x[ctx.vars.tau], atol=1e-3)
+
+
+def test_kernels_are_compiled_once_before_the_first_tick(robot):
+    """Every numba kernel of the control tick has its one specialization loaded when the
+    controller is made; a roll's ticks then add none (a new one would compile mid-run)."""
+    from rotation_control.control import (contact_points, contact_supervisor,
+                                          torque_free_assembly, wbc_controller, wbc_problem)
+    from rotation_control.indices import centroidal
+    from rotation_control.model import joint_tree
+    kernels = [wbc_problem._acceleration_bounds, torque_free_assembly.assemble,
+               contact_points.near_corners, contact_supervisor.geometry_wrenches,
+               contact_supervisor.loaded_geometries, wbc_controller.dynamics_terms,
+               centroidal.solve_3x3, joint_tree.joint_placements]
+    behavior = make_behavior('forward_roll', robot)
+    before = {k.__name__: list(k.signatures) for k in kernels}
+    assert all(before.values()), before
+    runner = Runner(robot, make_backend('mujoco', robot), behavior)
+    runner.reset()
+    for _ in range(60):
+        runner.tick()
+    assert {k.__name__: list(k.signatures) for k in kernels} == before
+
+
+def test_contact_points_are_the_geometry_corners_in_the_world(robot):
+    """Contact point positions from the compiled forward kinematics equal pinocchio's placements
+    of every candidate corner (and a sphere's lowest point) near the ground."""
+    from rotation_control.control.contact_points import ContactPointFinder
+    rng = np.random.default_rng(4)
+    finder = ContactPointFinder(robot)
+    everything = list(range(len(robot.contacts)))
+    for trial in range(5):
+        q = robot.standing_configuration()
+        q[:3] = rng.normal(scale=0.2, size=3)
+        quaternion = rng.normal(size=4)
+        q[3:7] = quaternion / np.linalg.norm(quaternion)
+        q[7:] = rng.uniform(robot.lower, robot.upper)
+        data = robot.model.createData()
+        pin.computeAllTerms(robot.model, data, q, np.zeros(robot.nv))
+        points = finder.find(q, data, everything, margin=10.0)
+        expected = []
+        for k, c in enumerate(robot.contacts):
+            frame = data.oMi[c.joint_id] * c.placement
+            for corner in c.corners_local():
+                p = frame.act(corner)
+                if c.kind == 'sphere':
+                    p = p - [0.0, 0.0, c.size[0]]
+                expected.append((k, p))
+        assert points.count == len(expected)
+        np.testing.assert_array_equal(points.geometry, [k for k, _ in expected])
+        np.testing.assert_allclose(points.positions, [p for _, p in expected], atol=1e-12)
+
+
+def test_joint_acceleration_bounds_land_the_step_on_the_limit_margin(robot, roll_qps):
+    """With either bound, q + H (v + h a) is at the limit margin (H the configured horizon, h by
+    default), unless the effort cannot reach it (then the bound is the effort's reach) or the
+    joint is already outside (then it stays)."""
+    from rotation_control.control.wbc_problem import joint_acceleration_bounds
+    for _, _, out in roll_qps[::10]:
+        ctx = out.qp.context
+        h, theta, rate = ctx.dt, ctx.q[7:], ctx.v[6:]
+        horizon = ctx.joint_limit_horizon or h
+        a_lo, a_hi = joint_acceleration_bounds(ctx)
+        reach = robot.effort_limit / ctx.joint_inertia
+        m = ctx.joint_limit_margin
+        lo = np.minimum(robot.lower + m, theta)
+        hi = np.maximum(robot.upper - m, theta)
+        step_lo = theta + horizon * (rate + h * a_lo)
+        step_hi = theta + horizon * (rate + h * a_hi)
+        np.testing.assert_allclose(np.where(a_lo < reach, step_lo, lo), lo, atol=1e-12)
+        free = (a_hi > -reach) & (a_hi > a_lo)
+        np.testing.assert_allclose(np.where(free, step_hi, hi), hi, atol=1e-12)
+        assert np.all(a_hi >= a_lo)
+
+
+def test_solve_3x3_matches_numpy():
+    """The compiled 3x3 solve of the angular velocity (omega = Ic^-1 H) against np.linalg.solve."""
+    from rotation_control.indices.centroidal import solve_3x3
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        A = rng.normal(size=(3, 3))
+        A = A @ A.T + 0.01 * np.eye(3)
+        b = rng.normal(size=3)
+        np.testing.assert_allclose(solve_3x3(A, b), np.linalg.solve(A, b), rtol=1e-9, atol=1e-12)

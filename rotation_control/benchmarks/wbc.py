@@ -1,12 +1,15 @@
 """`rotation-control bench wbc`: time per control tick of the whole-body controller on a roll.
 
-A forward roll runs in MuJoCo; every tick is timed by stage — rotation indices, dynamics terms and
-contact points (pinocchio), QP assembly, ProxSuite solves (two supervisor passes) — and the
-pass-2 QPs are solved again by other solvers in the same process for comparison.
+A forward roll runs in MuJoCo. A tick is what the controller does per control period: the
+rotation indices, the behavior's targets and ``WholeBodyController.compute`` (both supervisor
+passes and the torque output). The controller times its own stages (``controller.timing``):
+context (pinocchio's dynamics terms and the contact points), build (QP assembly), solve
+(ProxSuite), select (the supervisor's inclusion test) and output. The pass-2 QPs are solved
+again by other solvers in the same process for comparison.
 
-``proxqp_warm`` is each solve as the controller makes it inside the loop (the torque-free QP of
-control/torque_elimination.py, including building it from the full one and expanding its
-solution). The replays solve the same ticks' QPs back to back, warm-started, with nothing else
+``proxqp_warm`` is each solve as the controller makes it inside the loop (ProxQP on the
+torque-free QP of control/torque_elimination.py, and expanding its solution to x). The replays
+solve the same ticks' QPs back to back, warm-started, with nothing else
 running in between (so caches stay warm): ``proxqp_warm_replay`` the torque-free QPs,
 ``proxqp_warm_replay_with_tau`` the full ones, x = (tau, gamma, a, lambda): their ratio is what
 eliminating tau saves in the solver itself.
@@ -31,8 +34,6 @@ def add_arguments(parser):
 def run(args):
     from rotation_control.behaviors import make_behavior
     from rotation_control.control.qp_solver import ProxQpSolver, ProxQpSparseSolver, QpSolversSolver
-    from rotation_control.control.torque_elimination import eliminate_torques
-    from rotation_control.control.wbc_problem import build_problem
     from rotation_control.indices import centroidal_state
     from rotation_control.model import RobotModel
     from rotation_control.runner import Runner
@@ -44,55 +45,39 @@ def run(args):
     runner = Runner(robot, backend, behavior)
     runner.reset()
     controller = behavior.controller
-    stages = {'indices': [], 'context': [], 'build': [], 'solve': [], 'tick': []}
+    stage_names = ('indices', 'targets', 'context', 'build', 'solve', 'select', 'output')
+    stages = {name: [] for name in stage_names + ('tick',)}
     problems = []
-    solves = []   # every ProxQP solve actually made
+    solves = []   # every ProxQP solve actually made, as the controller made it
     reused = 0    # ticks whose pass 2 was pass 1's QP
     n = int(args.duration / backend.control_dt)
     for _ in range(n):
         state = backend.state()
+        controller.timing = timing = {}
         t0 = time.perf_counter()
         indices = centroidal_state(robot, state.q, state.v)
         t1 = time.perf_counter()
         targets = behavior.targets(state, indices, runner.excursion)
-        ctx = controller.context(state.q, state.v, indices, runner.excursion.rotation, targets)
         t2 = time.perf_counter()
-        problem = build_problem(ctx, controller.objectives)
+        out = controller.compute(state.q, state.v, indices, runner.excursion.rotation, targets)
         t3 = time.perf_counter()
-        first = controller.solve_problem(problem)
-        t4 = time.perf_counter()
-        forces = controller.point_forces_world(ctx, first.x)
-        active = controller.supervisor.select(ctx.points, forces, indices.com)
-        keep = ctx.points.subset(active)
-        t5 = time.perf_counter()
-        if keep.count == ctx.points.count:   # as the controller does: pass 2 is pass 1's QP
-            ctx2, problem2, second = ctx, problem, first
-            t6 = t7 = time.perf_counter()
-            reused += 1
-        else:
-            ctx2 = ctx.with_points(keep)
-            problem2 = build_problem(ctx2, controller.objectives)
-            t6 = time.perf_counter()
-            second = controller.solve_problem(problem2)
-            t7 = time.perf_counter()
-            solves.append(t7 - t6)
-        solves.append(t4 - t3)
-        tau = second.x[ctx2.vars.tau] if second.found else np.zeros(robot.na)
-        stages['indices'].append(t1 - t0)
-        stages['context'].append(t2 - t1 + t5 - t4)
-        stages['build'].append(t3 - t2 + t6 - t5)
-        stages['solve'].append(t4 - t3 + t7 - t6)
-        stages['tick'].append(t7 - t0)
-        problems.append(problem2)
-        backend.step(np.clip(tau, -robot.effort_limit, robot.effort_limit))
+        timing.update(indices=t1 - t0, targets=t2 - t1)
+        for name in stage_names:
+            stages[name].append(timing.get(name, 0.0))
+        stages['tick'].append(t3 - t0)
+        solves += timing.get('solves', [])
+        reused += len(out.solutions) == 2 and out.solutions[0] is out.solutions[1]
+        problems.append(out.qp)
+        backend.step(out.tau)
         runner.excursion.step(indices.angular_velocity, backend.control_dt)
+    controller.timing = None
     figures = {'behavior': args.behavior, 'ticks': n,
                'tick': summarize(stages['tick']),
                'ticks_pass2_reused_pass1': reused,
                'where_the_time_goes_median_ms': {k: summarize(v)['median_ms']
                                                  for k, v in stages.items() if k != 'tick'}}
     # What the controller's solver got: the torque-free QPs (or the full ones, if configured so).
-    solved = [eliminate_torques(p) for p in problems] if controller.eliminate_torques else problems
+    solved = [p for p in problems if p is not None]
     solvers = {'proxqp_warm': None, 'proxqp_cold': ProxQpSolver(),
                'proxqp_sparse': ProxQpSparseSolver()}
     for name in filter(None, args.solvers.split(',')):
@@ -113,7 +98,7 @@ def run(args):
     # and (when tau is eliminated) the full QPs with tau, under the same conditions.
     replays = {'proxqp_warm_replay': solved}
     if controller.eliminate_torques:
-        replays['proxqp_warm_replay_with_tau'] = problems
+        replays['proxqp_warm_replay_with_tau'] = [p.full for p in solved]
     for name, qps in replays.items():
         warm, times = ProxQpSolver(), []
         for problem in qps:
@@ -126,7 +111,7 @@ def run(args):
                                   summarize(t)['median_ms'] / base}
                            for name, t in per_solve.items()}
     figures['qp_size_median'] = {'variables': int(np.median([p.H.shape[0] for p in solved])),
-                                 'variables_with_tau': int(np.median([p.vars.n for p in problems])),
-                                 'contact_points': int(np.median([p.vars.npoints for p in problems]))}
+                                 'variables_with_tau': int(np.median([p.vars.n for p in solved])),
+                                 'contact_points': int(np.median([p.vars.npoints for p in solved]))}
     figures['targets_ms'] = {'median_tick': 1.0, 'p99_tick': 2.5}
     return figures

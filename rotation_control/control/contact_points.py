@@ -4,12 +4,16 @@ A sphere contributes its lowest point, a box the corners within `margin` of the 
 carries its world position, the contact frame (columns: tangent 1, tangent 2, normal) and the
 Jacobian of its world velocity, J_p = J_lin - [p]x J_ang, from its joint's Jacobian in the world
 frame (pinocchio's data.J: the velocity of the point at the world origin and the angular velocity).
+The search and the Jacobians are one compiled call (numba): from Python they cost more than
+pinocchio's whole dynamics.
 """
 from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-import pinocchio as pin
+
+from rotation_control._jit import njit
+from rotation_control.model.joint_tree import JointTree
 
 GROUND_FRAME = np.eye(3)  # flat ground z = 0: tangents x, y; normal z
 
@@ -38,6 +42,10 @@ class ContactPoints:
         """All point Jacobians stacked, shape (3P, nv), rows (t1, t2, n) per point."""
         return self.jacobians.reshape(-1, self.jacobians.shape[-1])
 
+    def world_forces(self, lam):
+        """World-frame force at each point from contact-frame forces lambda, shape (P, 3)."""
+        return np.matmul(self.frames, lam.reshape(-1, 3, 1))[:, :, 0]
+
     def subset(self, geometries):
         """The points belonging to the given geometry indices."""
         wanted = np.asarray(list(geometries), dtype=int)
@@ -46,16 +54,50 @@ class ContactPoints:
                              self.jacobians[keep])
 
 
-# rows 3k..3k+2 of _UNIT_CROSS @ w: e_k x w, for the unit vectors e_k
-_UNIT_CROSS = np.array([[[0, 0, 0], [0, 0, -1], [0, 1, 0]],
-                        [[0, 0, 1], [0, 0, 0], [-1, 0, 0]],
-                        [[0, -1, 0], [1, 0, 0], [0, 0, 0]]], dtype=float).reshape(9, 3)
-
-
 @lru_cache(maxsize=None)
 def _ground_frames(count):
     """`count` copies of the flat ground's contact frame, read-only, shape (count, 3, 3)."""
     return np.broadcast_to(GROUND_FRAME, (count, 3, 3))
+
+
+@njit
+def near_corners(rot, pos, corners, corner_joint, drop, usable, margin, Jw, support):
+    """Corners within `margin` of the ground z = 0 and their world-velocity Jacobians.
+
+    Args:
+        rot, pos: world placement of every joint, shapes (nj, 3, 3), (nj, 3).
+        corners: each corner in its joint's frame, shape (C, 3); corner_joint: its joint, (C,).
+        drop: how far below the corner the contact point is (a sphere's radius), shape (C,).
+        usable: which corners may be used, shape (C,) bool.
+        Jw: pinocchio's data.J, every joint's Jacobian in the world frame, shape (6, nv).
+        support: support[j, k] = 1 if velocity k moves joint j, shape (nj, nv).
+    Returns:
+        (corner indices (P,), world positions (P, 3), Jacobians (P, 3, nv)).
+    """
+    count = 0
+    near = np.empty(corners.shape[0], dtype=np.int64)
+    world = np.empty((corners.shape[0], 3))
+    for c in range(corners.shape[0]):
+        if not usable[c]:
+            continue
+        r, t, x = rot[corner_joint[c]], pos[corner_joint[c]], corners[c]
+        z = t[2] + r[2, 0] * x[0] + r[2, 1] * x[1] + r[2, 2] * x[2] - drop[c]
+        if z < margin:
+            for i in range(2):
+                world[count, i] = t[i] + r[i, 0] * x[0] + r[i, 1] * x[1] + r[i, 2] * x[2]
+            world[count, 2] = z
+            near[count] = c
+            count += 1
+    nv = Jw.shape[1]
+    jacobians = np.zeros((count, 3, nv))
+    for i in range(count):
+        p, moves = world[i], support[corner_joint[near[i]]]
+        for k in range(nv):
+            if moves[k] != 0.0:   # v_p = v_O + w x p over the columns that move the joint
+                jacobians[i, 0, k] = Jw[0, k] + Jw[4, k] * p[2] - Jw[5, k] * p[1]
+                jacobians[i, 1, k] = Jw[1, k] + Jw[5, k] * p[0] - Jw[3, k] * p[2]
+                jacobians[i, 2, k] = Jw[2, k] + Jw[3, k] * p[1] - Jw[4, k] * p[0]
+    return near[:count].copy(), world[:count].copy(), jacobians
 
 
 class ContactPointFinder:
@@ -67,61 +109,35 @@ class ContactPointFinder:
 
     def __init__(self, robot):
         self.robot = robot
-        model = robot.model
         corners, owner, drop = [], [], []
         for k, c in enumerate(robot.contacts):
             local = c.placement.rotation @ c.corners_local().T + c.placement.translation[:, None]
             corners.append(local.T)
             owner += [k] * local.shape[1]
             drop += [c.size[0] if c.kind == 'sphere' else 0.0] * local.shape[1]
-        self.corners = np.vstack(corners)          # (C, 3) in each geometry's joint frame
+        self.corners = np.ascontiguousarray(np.vstack(corners))   # (C, 3) in the joint frames
         self.owner = np.array(owner)               # (C,) geometry index of each corner
         self.drop = np.array(drop)                 # (C,) sphere radius below the centre
-        self.joint_of = np.array([c.joint_id for c in robot.contacts])
-        # joints carrying geometry, and each corner's row among them
-        self.joints, corner_joint = np.unique(self.joint_of[self.owner], return_inverse=True)
-        self.corner_joint = corner_joint.ravel()
-        # support[i, :]: the velocity columns that move joint self.joints[i] (its ancestors' dofs)
-        self.support = np.zeros((len(self.joints), robot.nv))
-        for i, j in enumerate(self.joints):
-            for k in model.supports[int(j)]:
-                if k > 0:
-                    start = model.idx_vs[k]
-                    self.support[i, start:start + model.nvs[k]] = 1.0
-        self.allowed = np.zeros(len(robot.contacts), dtype=bool)
-        self._joint_ids = [int(j) for j in self.joints]
-        self.corners_h = np.vstack([self.corners.T, np.ones(len(self.corners))])  # (4, C)
-        self._corner_index = np.arange(len(self.corners))
+        self.corner_joint = np.array([robot.contacts[k].joint_id for k in owner], dtype=np.int64)
+        self.tree = JointTree.from_model(robot.model)
+        self._allowed = np.zeros(len(robot.contacts), dtype=bool)
 
-    def find(self, data, candidates, margin=0.005):
+    def find(self, q, data, candidates, margin=0.005):
         """Points of `candidates` (geometry indices) within `margin` [m] of the ground z = 0.
 
-        Needs joint placements and the joint Jacobians in `data` (``pin.computeAllTerms`` or
-        ``pin.computeJointJacobians``).
+        Joint placements come from q (compiled forward kinematics); the Jacobians from the
+        joint Jacobians in `data` (``pin.computeAllTerms`` or ``pin.computeJointJacobians`` at q).
         """
-        oMi = data.oMi
-        placements = np.concatenate([oMi[j].homogeneous for j in self._joint_ids])  # (4 J, 4)
-        # every corner in every joint frame, then each corner's own: (J, 4, C) -> (C, 3)
-        world = (placements @ self.corners_h).reshape(len(self._joint_ids), 4, -1)
-        world = world[self.corner_joint, :3, self._corner_index]
-        world[:, 2] -= self.drop
-        allowed = self.allowed
+        rot, pos = self.tree.placements(q)
+        allowed = self._allowed
         allowed[:] = False
         allowed[list(candidates)] = True
-        near = np.flatnonzero((world[:, 2] < margin) & allowed[self.owner])
-        p = world[near]
-        # data.J: the joints' Jacobians in the world frame (velocity of the point at the world
-        # origin, and angular velocity); a point p on joint j moves with v_p = v_O - p x w over
-        # the columns that support j. p x w = sum_k p_k (e_k x w): one product for all points.
-        Jw = data.J
-        nv = Jw.shape[1]
-        e_cross_w = (_UNIT_CROSS @ Jw[3:]).reshape(3, 3 * nv)                  # (3, 3 nv)
-        jacobians = Jw[:3] - (p @ e_cross_w).reshape(-1, 3, nv)
-        jacobians *= self.support[self.corner_joint[near]][:, None, :]
-        frames = _ground_frames(near.size)
-        return ContactPoints(self.owner[near], p, frames, jacobians)
+        near, positions, jacobians = near_corners(
+            rot, pos, self.corners, self.corner_joint, self.drop, allowed[self.owner], margin,
+            data.J, self.tree.support)
+        return ContactPoints(self.owner[near], positions, _ground_frames(near.size), jacobians)
 
 
-def find_contact_points(robot, data, candidates, margin=0.005):
+def find_contact_points(robot, q, data, candidates, margin=0.005):
     """Points of `candidates` within `margin` of the ground (see :class:`ContactPointFinder`)."""
-    return ContactPointFinder(robot).find(data, candidates, margin)
+    return ContactPointFinder(robot).find(q, data, candidates, margin)

@@ -7,6 +7,8 @@ always keeps every contact in its physics: the supervisor changes only the contr
 """
 import numpy as np
 
+from rotation_control._jit import njit
+
 
 class ContactSupervisor:
     """Two-pass inclusion test.
@@ -41,20 +43,44 @@ class ContactSupervisor:
         """
         if points.count == 0:
             return []
-        geometry = points.geometry.tolist()
-        order = None
-        if any(b < a for a, b in zip(geometry, geometry[1:])):   # group each geometry's points
-            order = np.argsort(points.geometry, kind='stable')
-            geometry, forces_world = [geometry[i] for i in order], forces_world[order]
-        r = (points.positions if order is None else points.positions[order]) - com
-        f = forces_world
-        wrench = np.empty((len(f), 6))
-        wrench[:, :3] = f
-        wrench[:, 3] = r[:, 1] * f[:, 2] - r[:, 2] * f[:, 1]   # (p - c) x f about the CM
-        wrench[:, 4] = r[:, 2] * f[:, 0] - r[:, 0] * f[:, 2]
-        wrench[:, 5] = r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]
-        starts = [i for i, k in enumerate(geometry) if i == 0 or k != geometry[i - 1]]
-        per_geometry = np.add.reduceat(wrench, starts, axis=0) ** 2
-        loaded = ((per_geometry[:, :3].sum(axis=1) > self.force_threshold ** 2)
-                  | (per_geometry[:, 3:].sum(axis=1) > self.torque_threshold ** 2))
-        return [geometry[starts[i]] for i in np.flatnonzero(loaded).tolist()]
+        wrench, touched = geometry_wrenches(points.geometry, points.positions, forces_world,
+                                            np.asarray(com, dtype=float), len(self.robot.contacts))
+        return np.flatnonzero(loaded_geometries(wrench, touched, self.force_threshold,
+                                                self.torque_threshold)).tolist()
+
+
+@njit
+def geometry_wrenches(geometry, positions, forces_world, com, n_geometries):
+    """Each geometry's total force and torque about the CM, shape (K, 6), and which have points.
+
+    Args:
+        geometry: each point's geometry index, shape (P,); positions, forces_world: (P, 3).
+        com: CM position, shape (3,); n_geometries: K.
+    """
+    wrench = np.zeros((n_geometries, 6))
+    touched = np.zeros(n_geometries, dtype=np.bool_)
+    for i in range(geometry.shape[0]):
+        k = geometry[i]
+        touched[k] = True
+        f = forces_world[i]
+        rx, ry, rz = positions[i, 0] - com[0], positions[i, 1] - com[1], positions[i, 2] - com[2]
+        wrench[k, 0] += f[0]
+        wrench[k, 1] += f[1]
+        wrench[k, 2] += f[2]
+        wrench[k, 3] += ry * f[2] - rz * f[1]    # (p - c) x f
+        wrench[k, 4] += rz * f[0] - rx * f[2]
+        wrench[k, 5] += rx * f[1] - ry * f[0]
+    return wrench, touched
+
+
+@njit
+def loaded_geometries(wrench, touched, force_threshold, torque_threshold):
+    """Which geometries have points and a force above `force_threshold` or a torque above
+    `torque_threshold` (norms), shape (K,) bool."""
+    loaded = np.zeros(wrench.shape[0], dtype=np.bool_)
+    for k in range(wrench.shape[0]):
+        force2 = wrench[k, 0] ** 2 + wrench[k, 1] ** 2 + wrench[k, 2] ** 2
+        torque2 = wrench[k, 3] ** 2 + wrench[k, 4] ** 2 + wrench[k, 5] ** 2
+        loaded[k] = touched[k] and (force2 > force_threshold ** 2
+                                    or torque2 > torque_threshold ** 2)
+    return loaded

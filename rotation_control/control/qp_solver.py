@@ -28,7 +28,8 @@ class QpSolution:
 
 
 def _finite(a):
-    return np.clip(a, -INF, INF)
+    """`a` with infinite bounds as ProxSuite's +-INF (two ufuncs: np.clip's wrapper costs more)."""
+    return np.maximum(np.minimum(a, INF), -INF)
 
 
 class ProxQpSolver:
@@ -57,47 +58,54 @@ class ProxQpSolver:
         fresh = qp is None
         if fresh:
             qp = proxsuite.proxqp.dense.QP(*key, True)
-            qp.settings.eps_abs = self.eps_abs
-            qp.settings.eps_rel = 0.0
-            qp.settings.max_iter = self.max_iter
-            qp.settings.verbose = False
-            self._workspaces[key] = qp
+            settings = qp.settings
+            settings.eps_abs = self.eps_abs
+            settings.eps_rel = 0.0
+            settings.verbose = False
+            # the penalties a warm start begins from (see solve)
+            self._workspaces[key] = qp = (qp, settings, settings.default_mu_eq,
+                                          settings.default_mu_in, settings.default_rho)
         return qp, fresh
 
     def solve(self, problem):
         """Solve `problem` (a WbcProblem or TorqueFreeProblem); returns a :class:`QpSolution`."""
-        qp, fresh = self._workspace(problem)
+        (qp, settings, mu_eq, mu_in, rho), fresh = self._workspace(problem)
         args = (problem.H, problem.g, problem.A, problem.b, problem.C, _finite(problem.l),
                 _finite(problem.u), _finite(problem.lb), _finite(problem.ub))
         t0 = time.perf_counter()
         if fresh:
-            qp.settings.initial_guess = proxsuite.proxqp.InitialGuess.EQUALITY_CONSTRAINED_INITIAL_GUESS
-            qp.init(*args)
+            self._cold(qp, settings, args)
         else:
             # Warm: the previous tick's primal and dual solution, but ProxQP's penalty
             # parameters back at their defaults. Kept from the previous solve they can be far
             # from what this tick needs: a roll's warm solves then took up to ~3000 iterations
             # where a cold start takes 50 (see `rotation-control bench wbc`).
-            qp.settings.initial_guess = proxsuite.proxqp.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
-            qp.settings.max_iter = self.warm_max_iter
-            settings = qp.settings
-            qp.update(*args, mu_eq=settings.default_mu_eq, mu_in=settings.default_mu_in,
-                      rho=settings.default_rho)
-        qp.solve()
-        if not fresh and qp.results.info.status.name != 'PROXQP_SOLVED':
-            # A warm start from a very different tick can stall ProxQP or make it report the
-            # problem infeasible: once more from the equality-constrained initial guess.
-            qp.settings.initial_guess = proxsuite.proxqp.InitialGuess.EQUALITY_CONSTRAINED_INITIAL_GUESS
-            qp.settings.max_iter = self.max_iter
-            qp.init(*args)
+            settings.initial_guess = _WARM
+            settings.max_iter = self.warm_max_iter
+            qp.update(*args, mu_eq=mu_eq, mu_in=mu_in, rho=rho)
             qp.solve()
+            if qp.results.info.status != _SOLVED:
+                # A warm start from a very different tick can stall ProxQP or make it report the
+                # problem infeasible: once more from the equality-constrained initial guess.
+                self._cold(qp, settings, args)
         elapsed = time.perf_counter() - t0
-        info = qp.results.info
-        status = info.status.name
-        x = np.array(qp.results.x)
-        found = status == 'PROXQP_SOLVED' and bool(np.all(np.isfinite(x)))
-        return QpSolution(x, found, status, int(info.iter), float(info.pri_res),
+        results = qp.results
+        info = results.info
+        x = results.x.copy()
+        found = info.status == _SOLVED and bool(np.isfinite(x.sum()))   # a NaN or inf sums to one
+        return QpSolution(x, found, info.status.name, int(info.iter), float(info.pri_res),
                           float(info.dua_res), elapsed)
+
+    def _cold(self, qp, settings, args):
+        settings.initial_guess = _COLD
+        settings.max_iter = self.max_iter
+        qp.init(*args)
+        qp.solve()
+
+
+_WARM = proxsuite.proxqp.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
+_COLD = proxsuite.proxqp.InitialGuess.EQUALITY_CONSTRAINED_INITIAL_GUESS
+_SOLVED = proxsuite.proxqp.QPSolverOutput.PROXQP_SOLVED
 
 
 class QpSolversSolver:

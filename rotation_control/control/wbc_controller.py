@@ -6,15 +6,22 @@ the contacts that matter; pass 2 gives tau (when it keeps them all, pass 2 is pa
 pass 1's solution is used). Only tau is applied to the robot. A failed solve falls
 back to joint damping within the effort limits and reports the failure with the problem attached;
 the output is always finite and within limits.
+
+The QP the solver gets is the torque-free one, assembled in one compiled call
+(control/torque_free_assembly.py); contact points, the supervisor's test and the dynamics terms'
+post-processing are compiled too (numba). A controller loads those kernels when it is made, so
+the first tick does not pay for them.
 """
-from dataclasses import dataclass, field, replace
+import time
+from dataclasses import dataclass, field
 
 import numpy as np
 import pinocchio as pin
 
+from rotation_control._jit import njit
 from rotation_control.config_files import load_yaml
 from rotation_control.control.contact_points import ContactPointFinder
-from rotation_control.control.contact_supervisor import ContactSupervisor
+from rotation_control.control.contact_supervisor import ContactSupervisor, geometry_wrenches
 from rotation_control.control.objectives.blend_tracker import BlendObjective
 from rotation_control.control.objectives.momentum import (AngularMomentumObjective,
                                                           LinearMomentumObjective)
@@ -23,9 +30,13 @@ from rotation_control.control.objectives.zero_work import (ForceRegularizationOb
                                                            RegularizationObjective,
                                                            ZeroWorkObjective)
 from rotation_control.control.qp_solver import ProxQpSolver
-from rotation_control.control.torque_elimination import eliminate_torques
+from rotation_control.control.qp_variables import QpVariables
+from rotation_control.control.targets import Targets
+from rotation_control.control.torque_elimination import TorqueFreeProblem, eliminate_torques
+from rotation_control.control.torque_free_assembly import TorqueFreeAssembler
 from rotation_control.control.wbc_problem import ControlContext, build_problem
 from rotation_control.errors import unknown_choice
+from rotation_control.indices import centroidal_state
 
 def load_config(overrides=None, name='wbc.yaml'):
     """The controller config of config/wbc.yaml with per-key `overrides` merged in."""
@@ -51,7 +62,7 @@ class ControllerOutput:
         contact_forces: planned world force per geometry, shape (K, 3) [N].
         gamma: blend value chosen (Eq. 7).
         solutions: the QpSolution of each pass.
-        problem: the pass-2 (or failing) WbcProblem, for inspection and failure reports.
+        qp: the pass-2 (or failing) QP as the solver got it (a TorqueFreeProblem by default).
         message: why the fallback was taken.
         position: joint angles the QP expects after the step, q + h (v + h a), within the joint
             limits [rad], shape (na,): the target of servos that close their own position loop
@@ -65,10 +76,16 @@ class ControllerOutput:
     contact_forces: np.ndarray
     gamma: float
     solutions: list = field(default_factory=list)
-    problem: object = None
+    qp: object = None
     message: str = ''
     position: np.ndarray = None
     velocity: np.ndarray = None
+
+    @property
+    def problem(self):
+        """The pass-2 (or failing) full WbcProblem, x = (tau, gamma, a, lambda), for inspection
+        and failure reports (built on first use when the solver got the torque-free QP)."""
+        return self.qp.full if isinstance(self.qp, TorqueFreeProblem) else self.qp
 
 
 class WholeBodyController:
@@ -96,29 +113,54 @@ class WholeBodyController:
         self.supervisor = ContactSupervisor(robot, **cfg['supervisor'])
         self.contact_points = ContactPointFinder(robot)
         self.solver = solver or ProxQpSolver()
-        self._lower = np.tri(robot.nv, k=-1, dtype=bool)
+        self._limit_margin = float(cfg['joint_limits']['margin'])
+        self._limit_horizon = cfg['joint_limits'].get('horizon')
         self.eliminate_torques = bool(cfg.get('eliminate_torques', True))
+        self.assembler = TorqueFreeAssembler(self.objectives)
         self.failures = 0
+        self.timing = None   # a dict to fill with time per stage [s] (rotation-control bench wbc)
+        self._warm_up()
+
+    def _lap(self, stage, t0):
+        """Add the time since `t0` to ``timing[stage]`` (when timing); returns now."""
+        now = time.perf_counter()
+        if self.timing is not None:
+            self.timing[stage] = self.timing.get(stage, 0.0) + now - t0
+            if stage == 'solve':
+                self.timing.setdefault('solves', []).append(now - t0)
+        return now
+
+    def _warm_up(self):
+        """Load the compiled kernels (numba; compiled and cached on disk on first use) now, with
+        the robot standing, instead of in the first control tick (hundreds of ms)."""
+        robot = self.robot
+        q, v = robot.standing_configuration(), np.zeros(robot.nv)
+        centroidal = centroidal_state(robot, q, v)
+        ctx = self.context(q, v, centroidal, np.eye(3), Targets())
+        self.build(ctx)
+        self.supervisor.select(ctx.points, ctx.points.world_forces(np.zeros(3 * ctx.points.count)),
+                               centroidal.com)
+        geometry_wrenches(ctx.points.geometry, ctx.points.positions, ctx.points.positions,
+                          centroidal.com, len(robot.contacts))
 
     def context(self, q, v, centroidal, excursion_rotation, targets):
         """Dynamics terms of one tick and the pass-1 contact points."""
+        t0 = time.perf_counter()
         robot, model, data = self.robot, self.robot.model, self.robot.data
         pin.computeAllTerms(model, data, q, v)
-        M = data.M   # pinocchio fills the upper triangle
-        M = np.where(self._lower, M.T, M)
-        h = np.array(data.nle)
-        h[6:] += robot.damping * v[6:]
         pin.dccrba(model, data, q, v)
         Ag = np.array(data.Ag)
-        bias = np.array(data.dAg) @ v
+        M, h, bias, joint_inertia = dynamics_terms(data.M, data.nle, robot.damping, v, data.dAg)
         candidates = self.supervisor.first_pass_candidates(targets.contact_candidates)
-        points = self.contact_points.find(data, candidates, self.config['contact_margin'])
+        points = self.contact_points.find(q, data, candidates, self.config['contact_margin'])
         ctx = ControlContext(robot=robot, q=q, v=v, dt=self.dt, M=M, h=h, Ag=Ag, Ag_bias=bias,
-                             joint_inertia=np.diag(M)[6:].copy(), centroidal=centroidal,
-                             excursion_rotation=excursion_rotation, targets=targets, points=points,
-                             joint_limit_margin=float(self.config['joint_limits']['margin']),
-                             joint_limit_horizon=self.config['joint_limits'].get('horizon'))
-        return ctx.with_points(points)
+                             joint_inertia=joint_inertia, centroidal=centroidal,
+                             excursion_rotation=excursion_rotation, targets=targets,
+                             points=points, vars=QpVariables(robot.nv, robot.na, points.count),
+                             joint_limit_margin=self._limit_margin,
+                             joint_limit_horizon=self._limit_horizon)
+        self._lap('context', t0)
+        return ctx
 
     def solve(self, ctx):
         """Build and solve the QP of `ctx`; returns (problem, solution).
@@ -128,32 +170,43 @@ class WholeBodyController:
         they make the QP infeasible it is solved once more without them, so the tick still gets
         the controller's torques rather than the damping fallback (MuJoCo's own limit remains).
         """
-        problem = build_problem(ctx, self.objectives)
+        t0 = time.perf_counter()
+        problem = self.build(ctx)
+        t0 = self._lap('build', t0)
         solution = self.solve_problem(problem)
+        self._lap('solve', t0)
         if not solution.found and not ctx.relax_joint_limits:
             relaxed = ControlContext(**{**ctx.__dict__, 'relax_joint_limits': True})
-            retry = build_problem(relaxed, self.objectives)
+            retry = self.build(relaxed)
             retry_solution = self.solve_problem(retry)
             if retry_solution.found:
                 return retry, retry_solution
         return problem, solution
 
-    def solve_problem(self, problem):
-        """Solve a built WbcProblem; the solution's x is always the full (tau, gamma, a, lambda).
+    def build(self, ctx):
+        """The QP of `ctx` the solver gets: with ``eliminate_torques`` (the default) the smaller
+        one without tau (see :mod:`rotation_control.control.torque_elimination`), else the full
+        WbcProblem."""
+        if self.eliminate_torques:
+            return self.assembler.build(ctx)
+        return build_problem(ctx, self.objectives)
 
-        With ``eliminate_torques`` (the default) the solver gets the smaller QP without tau
-        (see :mod:`rotation_control.control.torque_elimination`).
+    def solve_problem(self, problem):
+        """Solve a built QP; the solution's x is always the full (tau, gamma, a, lambda).
+
+        A full WbcProblem goes to the solver without tau when ``eliminate_torques`` is set.
         """
-        if not self.eliminate_torques:
-            return self.solver.solve(problem)
-        reduced = eliminate_torques(problem)
-        solution = self.solver.solve(reduced)
-        return replace(solution, x=reduced.expand(solution.x))
+        if not isinstance(problem, TorqueFreeProblem):
+            if not self.eliminate_torques:
+                return self.solver.solve(problem)
+            problem = eliminate_torques(problem)
+        solution = self.solver.solve(problem)
+        solution.x = problem.expand(solution.x)
+        return solution
 
     def point_forces_world(self, ctx, x):
         """World-frame force at each contact point from the QP solution x, shape (P, 3)."""
-        lam = x[ctx.vars.lam].reshape(-1, 3)
-        return np.einsum('pij,pj->pi', ctx.points.frames, lam)
+        return ctx.points.world_forces(x[ctx.vars.lam])
 
     def first_pass(self, q, v, centroidal, excursion_rotation, targets):
         """Section VI's first pass: (context, pass-1 solution, active geometry indices).
@@ -164,8 +217,11 @@ class WholeBodyController:
         problem, first = self.solve(ctx)
         if not first.found:
             return ctx, problem, first, []
+        t0 = time.perf_counter()
         forces = self.point_forces_world(ctx, first.x)
-        return ctx, problem, first, self.supervisor.select(ctx.points, forces, centroidal.com)
+        active = self.supervisor.select(ctx.points, forces, centroidal.com)
+        self._lap('select', t0)
+        return ctx, problem, first, active
 
     def compute(self, q, v, centroidal, excursion_rotation, targets, active=None):
         """Torques for one tick; never raises on a QP failure.
@@ -173,7 +229,7 @@ class WholeBodyController:
         With ``active=None`` both supervisor passes run here; given `active` (geometry indices
         chosen by a supervisor elsewhere, e.g. the contact_supervisor node) only the second runs.
         """
-        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(v))):
+        if not np.isfinite(np.sum(q) + np.sum(v)):   # a NaN or inf anywhere sums to one
             return self._fallback(np.nan_to_num(v), None, [], 'non-finite state', q)
         if active is None:
             ctx, problem, first, active = self.first_pass(q, v, centroidal, excursion_rotation,
@@ -200,19 +256,25 @@ class WholeBodyController:
         solutions.append(second)
         if not second.found:
             return self._fallback(ctx.v, problem, solutions, f'pass 2: {second.status}', ctx.q)
+        t0 = time.perf_counter()
         tau = second.x[ctx2.vars.tau]
-        if not np.all(np.isfinite(tau)):
+        if not np.isfinite(tau.sum()):   # a NaN or inf sums to one
             return self._fallback(ctx.v, problem, solutions, 'non-finite torques', ctx.q)
-        geometry_forces = np.zeros((len(self.robot.contacts), 3))
-        np.add.at(geometry_forces, ctx2.points.geometry, self.point_forces_world(ctx2, second.x))
+        points = ctx2.points
+        geometry_forces = geometry_wrenches(points.geometry, points.positions,
+                                            points.world_forces(second.x[ctx2.vars.lam]),
+                                            ctx.centroidal.com, len(self.robot.contacts))[0][:, :3]
         # the step the QP planned (semi-implicit Euler, as its zero-work and limit rows assume)
         velocity = ctx.v[6:] + self.dt * second.x[ctx2.vars.joint_a]
-        position = np.clip(ctx.q[7:] + self.dt * velocity, self.robot.lower, self.robot.upper)
-        return ControllerOutput(
-            tau=np.clip(tau, -self.robot.effort_limit, self.robot.effort_limit), ok=True,
-            active=list(active), contact_forces=geometry_forces,
-            gamma=float(second.x[ctx2.vars.gamma]), solutions=solutions, problem=problem,
+        position = np.minimum(np.maximum(ctx.q[7:] + self.dt * velocity, self.robot.lower),
+                              self.robot.upper)
+        out = ControllerOutput(
+            tau=np.minimum(np.maximum(tau, -self.robot.effort_limit), self.robot.effort_limit),
+            ok=True, active=list(active), contact_forces=geometry_forces,
+            gamma=float(second.x[ctx2.vars.gamma]), solutions=solutions, qp=problem,
             position=position, velocity=velocity)
+        self._lap('output', t0)
+        return out
 
     def _fallback(self, v, problem, solutions, message, q=None):
         self.failures += 1
@@ -221,10 +283,25 @@ class WholeBodyController:
         tau[~np.isfinite(tau)] = 0.0
         return ControllerOutput(tau=tau, ok=False, active=[],
                                 contact_forces=np.zeros((len(self.robot.contacts), 3)), gamma=0.0,
-                                solutions=solutions, problem=problem,
+                                solutions=solutions, qp=problem,
                                 message=f'QP failed ({message}); applied joint damping',
                                 position=hold_position(self.robot, q),
                                 velocity=np.zeros(self.robot.na))
+
+
+@njit
+def dynamics_terms(M_upper, nle, damping, v, dAg):
+    """(M, h, Ag_dot v, diag of M's joint block) from pinocchio's terms: M from the upper
+    triangle pinocchio fills, h = nonlinear effects + the joints' viscous damping."""
+    nv = M_upper.shape[0]
+    M = np.empty((nv, nv))
+    for i in range(nv):
+        for k in range(i, nv):
+            M[i, k] = M[k, i] = M_upper[i, k]
+    h = nle.copy()
+    for i in range(6, nv):
+        h[i] += damping[i - 6] * v[i]
+    return M, h, np.dot(dAg, v), np.diag(M)[6:].copy()
 
 
 def hold_position(robot, q):

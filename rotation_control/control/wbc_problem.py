@@ -12,6 +12,8 @@ from functools import lru_cache
 
 import numpy as np
 
+from rotation_control._jit import njit
+
 from rotation_control.control.qp_variables import QpVariables
 
 FRICTION_ROWS = 4  # per point: +-t1 - mu n <= 0, +-t2 - mu n <= 0
@@ -38,7 +40,8 @@ class ControlContext:
     joint_limit_margin: float = 0.02   # rad kept clear of each position limit
     joint_limit_horizon: float = None  # s over which the new joint rate may approach a limit (dt)
     relax_joint_limits: bool = False   # drop the joint-limit bounds (the retry of an infeasible QP)
-    fixed: object = None     # FixedBlock: the contact-independent QP part, shared by both passes
+    fixed: object = None     # the contact-independent QP part, shared by both passes (a FixedBlock,
+                             # or the compiled assembly's inputs: control/torque_free_assembly)
 
     def with_points(self, points):
         """The same tick with another set of contact points."""
@@ -104,17 +107,27 @@ def joint_acceleration_bounds(ctx, margin=None, horizon=None):
         return np.full(robot.na, -np.inf), np.full(robot.na, np.inf)
     margin = ctx.joint_limit_margin if margin is None else margin
     horizon = horizon or ctx.joint_limit_horizon or h
-    theta, rate = ctx.q[7:], ctx.v[6:]
-    lo = robot.lower + margin
-    hi = robot.upper - margin
-    a_lo = ((np.minimum(lo, theta) - theta) / horizon - rate) / h
-    a_hi = ((np.maximum(hi, theta) - theta) / horizon - rate) / h
-    # Never demand more braking than the joint's own effort gives its own inertia: a bound beyond
-    # that would only make the QP infeasible (and the tick fall back to damping).
-    reach = robot.effort_limit / ctx.joint_inertia
-    a_lo = np.minimum(a_lo, reach)
-    a_hi = np.maximum(a_hi, -reach)
-    return a_lo, np.maximum(a_hi, a_lo)
+    return _acceleration_bounds(ctx.q, ctx.v, robot.lower, robot.upper, float(margin),
+                                float(horizon), float(h), robot.effort_limit, ctx.joint_inertia)
+
+
+@njit
+def _acceleration_bounds(q, v, lower, upper, margin, horizon, h, effort, inertia):
+    """The bounds of :func:`joint_acceleration_bounds`, joint by joint (compiled)."""
+    na = lower.shape[0]
+    a_lo, a_hi = np.empty(na), np.empty(na)
+    for i in range(na):
+        theta, rate = q[7 + i], v[6 + i]
+        lo = min(lower[i] + margin, theta)
+        hi = max(upper[i] - margin, theta)
+        a_lo[i] = ((lo - theta) / horizon - rate) / h
+        a_hi[i] = ((hi - theta) / horizon - rate) / h
+        # Never demand more braking than the joint's own effort gives its own inertia: a bound
+        # beyond that would only make the QP infeasible (and the tick fall back to damping).
+        reach = effort[i] / inertia[i]
+        a_lo[i] = min(a_lo[i], reach)
+        a_hi[i] = max(a_hi[i], -reach, a_lo[i])
+    return a_lo, a_hi
 
 
 @dataclass
@@ -122,28 +135,51 @@ class FixedBlock:
     """The part of a tick's QP that does not depend on the contact points, over (tau, gamma, a).
 
     Built once per tick and shared by both supervisor passes (and the relaxed retry): the
-    objective block of the contact-free objectives and the M, S rows of Eq. 2.
+    objective block of the contact-free objectives.
     """
 
     objectives: list
     H: np.ndarray      # (n_fixed, n_fixed)
     g: np.ndarray      # (n_fixed,)
-    A: np.ndarray      # (nv, n_fixed): [-S^T, 0, M]
     terms: list
+    split: object = None   # its TorqueSplit (control/torque_elimination), once made
 
 
-def _accumulate(H, g, terms, out):
-    """Add 1/2 ||A x[cols] - b||^2_W of each term to (H, g); append the terms to `out`."""
+def _shifted(cols, offset):
+    """Column index `cols` (a slice or an index array) moved `offset` columns to the left."""
+    if not offset:
+        return cols
+    if isinstance(cols, slice):
+        return slice(cols.start - offset, cols.stop - offset, cols.step)
+    return np.asarray(cols) - offset
+
+
+def _accumulate(H, g, terms, out, offset=0):
+    """Add 1/2 ||A x[cols] - b||^2_W of each term to (H, g); append the terms to `out`.
+
+    H and g are over x without its first `offset` entries (the torque-free QP's y = x[na:]
+    with ``offset = na``); no term may touch those.
+    """
+    diagonal = H.reshape(-1)[::H.shape[0] + 1]   # H's diagonal, as a view
     for t in terms:
         out.append(t)
+        cols = _shifted(t.cols, offset)
         if t.A is None:
-            H.reshape(-1)[::H.shape[0] + 1][t.cols] += t.w   # H's diagonal, as a view
-            g[t.cols] -= t.w * t.b
+            diagonal[cols] += t.w
+            g[cols] -= t.w * t.b
+            continue
+        if isinstance(t.w, float):
+            H_block, g_block = t.A.T @ t.A, t.A.T @ t.b
+            H_block *= t.w
+            g_block *= t.w
         else:
             WA = t.A * t.w[:, None]
-            block, cols = t.index()
-            H[block] += t.A.T @ WA
-            g[cols] -= WA.T @ t.b
+            H_block, g_block = t.A.T @ WA, WA.T @ t.b
+        if isinstance(cols, slice):
+            H[cols, cols] += H_block
+        else:
+            H[np.ix_(cols, cols)] += H_block
+        g[cols] -= g_block
 
 
 def fixed_block(ctx, objectives):
@@ -154,10 +190,7 @@ def fixed_block(ctx, objectives):
     for objective in objectives:
         if not getattr(objective, 'uses_points', True):
             _accumulate(H, g, objective.terms(ctx), terms)
-    A = np.zeros((vs.nv, n0))
-    A[:, vs.a] = ctx.M
-    A[6:, vs.tau] = -np.eye(vs.na)
-    return FixedBlock(objectives, H, g, A, terms)
+    return FixedBlock(objectives, H, g, terms)
 
 
 @lru_cache(maxsize=64)
@@ -178,7 +211,7 @@ def build_problem(ctx, objectives):
     vs = ctx.vars
     n, n0, robot = vs.n, vs.n_fixed, ctx.robot
     fixed = ctx.fixed
-    if fixed is None or fixed.objectives is not objectives:
+    if not isinstance(fixed, FixedBlock) or fixed.objectives is not objectives:
         fixed = ctx.fixed = fixed_block(ctx, objectives)
     H = np.zeros((n, n))
     g = np.zeros(n)
@@ -190,7 +223,8 @@ def build_problem(ctx, objectives):
             _accumulate(H, g, objective.terms(ctx), terms)
     # Eq. 2: -S^T tau + M a - J^T lambda = -h  (nothing on gamma)
     A = np.zeros((vs.nv, n))
-    A[:, :n0] = fixed.A
+    A[:, vs.a] = ctx.M
+    A[6:, vs.tau] = -np.eye(vs.na)
     if vs.npoints:
         A[:, vs.lam] = -ctx.points.stacked_jacobian().T
     b = -ctx.h

@@ -11,6 +11,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from rotation_control._jit import njit
+
 
 @dataclass(frozen=True)
 class CentroidalState:
@@ -48,14 +50,31 @@ def centroidal_state(robot, q, v):
     """
     model, data = robot.model, robot.data
     pin.ccrba(model, data, q, v)
-    h = data.hg
-    inertia = np.array(data.Ig.inertia)
-    H = np.array(h.angular)
-    L = np.array(h.linear)
+    momentum = _frozen(data.hg.vector)          # (L; H), read-only: its halves are views
+    L, H = momentum[:3], momentum[3:]
+    inertia = _frozen(data.Ig.inertia)
     return CentroidalState(
         com=_frozen(data.com[0]), com_velocity=_frozen(L / robot.mass),
-        linear_momentum=_frozen(L), angular_momentum=_frozen(H), inertia=_frozen(inertia),
-        angular_velocity=_frozen(np.linalg.solve(inertia, H)), mass=robot.mass)
+        linear_momentum=L, angular_momentum=H, inertia=inertia,
+        angular_velocity=_frozen(solve_3x3(inertia, H)), mass=robot.mass)
+
+
+@njit
+def solve_3x3(A, b):
+    """x with A x = b for an invertible 3x3 A, by Cramer's rule (np.linalg.solve costs ~20 us
+    of overhead on a 3x3 from Python)."""
+    c00 = A[1, 1] * A[2, 2] - A[1, 2] * A[2, 1]
+    c01 = A[1, 2] * A[2, 0] - A[1, 0] * A[2, 2]
+    c02 = A[1, 0] * A[2, 1] - A[1, 1] * A[2, 0]
+    det = A[0, 0] * c00 + A[0, 1] * c01 + A[0, 2] * c02
+    x = np.empty(3)
+    x[0] = (b[0] * c00 + A[0, 1] * (b[2] * A[1, 2] - b[1] * A[2, 2])
+            + A[0, 2] * (b[1] * A[2, 1] - b[2] * A[1, 1])) / det
+    x[1] = (A[0, 0] * (b[1] * A[2, 2] - b[2] * A[1, 2]) + b[0] * c01
+            + A[0, 2] * (b[2] * A[1, 0] - b[1] * A[2, 0])) / det
+    x[2] = (A[0, 0] * (b[2] * A[1, 1] - b[1] * A[2, 1]) + A[0, 1] * (b[1] * A[2, 0] - b[2] * A[1, 0])
+            + b[0] * c02) / det
+    return x
 
 
 def momentum_rate_affine(robot, q, v):

@@ -1,7 +1,8 @@
 """QP objectives of Section V: each is a small class returning terms (name, A, b, w).
 
-A term stands for 1/2 ||A x[cols] - b||^2_W with W = diag(w): A holds only the columns of x the term
-touches (see :mod:`rotation_control.control.qp_variables`), which keeps assembly cheap.
+A term stands for 1/2 ||A x[cols] - b||^2_W with W = diag(w) (or w I for a scalar w): A holds only
+the columns of x the term touches (see :mod:`rotation_control.control.qp_variables`), which keeps
+assembly cheap.
 
 An objective whose terms read the contact points sets ``uses_points = True``; the others are built
 once per tick and shared by both supervisor passes.
@@ -13,7 +14,8 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Term:
-    """1/2 ||A x[cols] - b||^2_diag(w): A shape (r, len(cols)), b and w shape (r,).
+    """1/2 ||A x[cols] - b||^2_diag(w): A shape (r, len(cols)), b shape (r,), w shape (r,) or a
+    float (the same weight on every row).
 
     ``cols`` is a slice or an index array of the decision vector.
 
@@ -33,15 +35,8 @@ class Term:
         out[:, self.cols] = A
         return out
 
-    def index(self):
-        """`cols` as an index usable on both axes of H (a slice, or an open mesh)."""
-        if isinstance(self.cols, slice):
-            return (self.cols, self.cols), self.cols
-        return np.ix_(self.cols, self.cols), self.cols
-
 
 def term(name, A, b, weight, cols=None):
     """A :class:`Term` on columns `cols` of x, with a scalar or per-row weight."""
-    b = np.asarray(b, dtype=float)
-    w = np.full(b.shape, weight, dtype=float) if np.isscalar(weight) else np.array(weight, float)
-    return Term(name, A, b, w, cols)
+    w = float(weight) if np.isscalar(weight) else np.array(weight, float)
+    return Term(name, A, np.asarray(b, dtype=float), w, cols)

@@ -22,16 +22,23 @@ class BlendObjective:
         self.kp, self.kd, self.weight = kp, kd, weight
         self.gains = JointGains(kp, kd)
 
-    def terms(self, ctx):
+    def target(self, ctx):
+        """(tau_a - tau_b, tau_b) of Eq. 7 (None when the behavior sets no blend)."""
         if ctx.targets.blend is None:
-            return []
+            return None
         ra, rb = ctx.targets.blend
         kp, kd = self.gains.of(ctx.robot)
-        tau_b = pose_torque(ctx, rb, None, kp, kd)
+        return ctx.joint_inertia * kp * (ra - rb), pose_torque(ctx, rb, None, kp, kd)
+
+    def terms(self, ctx):
+        target = self.target(ctx)
+        if target is None:
+            return []
+        difference, tau_b = target       # tau_a - tau_b: the damping cancels
         na = ctx.vars.na
         A = np.empty((na, na + 1))
         A[:, :na] = -_identity(na)
-        A[:, na] = ctx.joint_inertia * kp * (ra - rb)   # tau_a - tau_b: the damping cancels
+        A[:, na] = difference
         return [term(self.name, A, -tau_b, self.weight, ctx.vars.tau_gamma)]
 
 

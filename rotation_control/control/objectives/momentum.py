@@ -25,11 +25,18 @@ class _MomentumObjective:
     def __init__(self, kp, kd, weight=1.0):
         self.kp, self.kd, self.weight = np.asarray(kp, float), np.asarray(kd, float), weight
 
-    def terms(self, ctx):
+    def target(self, ctx):
+        """b of the term's rows Ag[rows] a = b: the desired rate minus Ag_dot v (None when the
+        behavior sets no target for this half)."""
         if not self.active(ctx.targets):
+            return None
+        return self.desired_rate(ctx) - ctx.Ag_bias[self.rows]
+
+    def terms(self, ctx):
+        b = self.target(ctx)
+        if b is None:
             return []
-        return [term(self.name, ctx.Ag[self.rows], self.desired_rate(ctx) - ctx.Ag_bias[self.rows],
-                     self.weight, ctx.vars.a)]
+        return [term(self.name, ctx.Ag[self.rows], b, self.weight, ctx.vars.a)]
 
 
 class LinearMomentumObjective(_MomentumObjective):

@@ -27,8 +27,8 @@ def joint_gains(robot, gain):
 def pose_torque(ctx, pose, pose_velocity, kp, kd):
     """tau_d of Eq. 6 for joint targets `pose` [rad] and `pose_velocity` [rad/s]."""
     theta, theta_dot = ctx.q[7:], ctx.v[6:]
-    velocity = np.zeros_like(theta) if pose_velocity is None else pose_velocity
-    return ctx.joint_inertia * (kp * (pose - theta) + kd * (velocity - theta_dot))
+    damping = -kd * theta_dot if pose_velocity is None else kd * (pose_velocity - theta_dot)
+    return ctx.joint_inertia * (kp * (pose - theta) + damping)
 
 
 class JointGains:
@@ -56,11 +56,16 @@ class PoseObjective:
         self.kp, self.kd, self.weight = kp, kd, weight
         self.gains = JointGains(kp, kd)
 
-    def terms(self, ctx):
+    def target(self, ctx):
+        """tau_d of Eq. 6 for the behavior's pose (None when it sets none)."""
         t = ctx.targets
         if t.pose is None:
-            return []
+            return None
         kp, kd = self.gains.of(ctx.robot)
-        return [term(self.name, np.eye(ctx.vars.na),
-                     pose_torque(ctx, t.pose, t.pose_velocity, kp, kd), self.weight,
-                     ctx.vars.tau)]
+        return pose_torque(ctx, t.pose, t.pose_velocity, kp, kd)
+
+    def terms(self, ctx):
+        tau_d = self.target(ctx)
+        if tau_d is None:
+            return []
+        return [term(self.name, None, tau_d, self.weight, ctx.vars.tau)]

@@ -3,9 +3,11 @@
 The post-half-step velocity of each contact point, v_{t+h} = J (v + h a) (after velocity
 integration, before position integration), is driven to zero with weight Wv = 1000.
 """
+from functools import lru_cache
+
 import numpy as np
 
-from rotation_control.control.objectives import term
+from rotation_control.control.objectives import Term, term
 
 
 class ZeroWorkObjective:
@@ -32,12 +34,17 @@ class RegularizationObjective:
 
     def __init__(self, weight_a=1e-6, weight_tau=1e-4, weight_gamma=1e-8):
         self.weights = (weight_a, weight_tau, weight_gamma)
+        self._w = {}
 
     def terms(self, ctx):
         vs = ctx.vars
-        w = np.empty(vs.n_fixed)
-        w[vs.a], w[vs.tau], w[vs.gamma] = self.weights
-        return [term(self.name, None, np.zeros(vs.n_fixed), w, slice(0, vs.n_fixed))]
+        w = self._w.get(vs.n_fixed)
+        if w is None:   # per layout, read-only: the same for every tick
+            w = np.empty(vs.n_fixed)
+            w[vs.a], w[vs.tau], w[vs.gamma] = self.weights
+            w.flags.writeable = False
+            self._w[vs.n_fixed] = w
+        return [Term(self.name, None, _zeros(vs.n_fixed), w, slice(0, vs.n_fixed))]
 
 
 class ForceRegularizationObjective:
@@ -52,4 +59,12 @@ class ForceRegularizationObjective:
     def terms(self, ctx):
         if ctx.points.count == 0:
             return []
-        return [term(self.name, None, np.zeros(3 * ctx.points.count), self.weight, ctx.vars.lam)]
+        return [Term(self.name, None, _zeros(3 * ctx.points.count), float(self.weight),
+                     ctx.vars.lam)]
+
+
+@lru_cache(maxsize=64)
+def _zeros(n):
+    zero = np.zeros(n)
+    zero.flags.writeable = False
+    return zero
