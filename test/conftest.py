@@ -7,6 +7,14 @@ os.environ.setdefault('MUJOCO_GL', 'egl')
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 
+def pytest_sessionstart(session):
+    """Compile (first run on a machine, about 20 s) or load the controller's numba kernels once,
+    before tests start processes that would otherwise each compile them at the same time."""
+    from rotation_control.control.wbc_controller import WholeBodyController
+    from rotation_control.model import RobotModel
+    WholeBodyController(RobotModel.load())
+
+
 @pytest.fixture(scope='module')
 def robot():
     """The RC-1 humanoid of config/humanoid.yaml."""
