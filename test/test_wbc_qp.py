@@ -414,3 +414,36 @@ def test_solve_3x3_matches_numpy():
         A = A @ A.T + 0.01 * np.eye(3)
         b = rng.normal(size=3)
         np.testing.assert_allclose(solve_3x3(A, b), np.linalg.solve(A, b), rtol=1e-9, atol=1e-12)
+
+
+def test_compiled_assembly_takes_other_objectives_rows_on_the_accelerations(robot, roll_qps):
+    """An objective beyond config/wbc.yaml's whose terms are rows on a alone stays on the
+    compiled path, and its QP equals the term-by-term one; one with terms elsewhere falls back."""
+    from rotation_control.control.objectives import term
+    from rotation_control.control.torque_elimination import build_torque_free_problem
+    from rotation_control.control.torque_free_assembly import TorqueFreeAssembler
+
+    class JointAccelerationRows:
+        name, uses_points = 'test_rows', False
+
+        def __init__(self, cols='a'):
+            self.cols = cols
+
+        def terms(self, ctx):
+            vs = ctx.vars
+            if self.cols == 'tau':
+                return [term(self.name, np.eye(vs.na), np.ones(vs.na), 2.0, vs.tau)]
+            A = np.zeros((vs.na, vs.nv))
+            A[:, 6:] = np.eye(vs.na)
+            return [term(self.name, A, -5.0 * ctx.v[6:], np.linspace(1.0, 2.0, vs.na), vs.a)]
+
+    base = roll_qps[0][2].qp.objectives
+    for extra, compiled in ((JointAccelerationRows(), True), (JointAccelerationRows('tau'), False)):
+        objectives = list(base) + [extra]
+        assembler = TorqueFreeAssembler(objectives)
+        assert assembler.compiled
+        for _, _, out in roll_qps[::15]:
+            ctx = replace(out.qp.context, fixed=None)
+            qp = assembler.build(ctx)
+            assert (type(ctx.fixed).__name__ == '_Targets') == compiled
+            _same_qp(qp, build_torque_free_problem(replace(ctx, fixed=None), objectives))

@@ -7,6 +7,7 @@ config/wbc.yaml the rows are known in advance, and this module assembles the sam
 one numba call from what each objective computes per tick (its ``target``):
 
     momentum (Eqs. 3, 4)   Ag a = b_m                        on a,          weights w_m per row
+    any other objective    R a = b_R (its terms' rows)       on a only,     weights w_R per row
     pose (Eqs. 5, 6)       tau = tau_d                       on tau,        weight w_p
     blend (Eq. 7)          (tau_a - tau_b) gamma - tau = -tau_b  on (tau, gamma), weight w_b
     zero work (Section V)  h J a = -J v                      on a,          weight Wv
@@ -19,9 +20,10 @@ g_t = -(w_p tau_d + w_b tau_b) and the blend's coupling c = -w_b (tau_a - tau_b)
 
     H_zz += D K^T K,   g_z += K^T (g_t + D t0),   H_gamma,z += c^T K,   g_gamma += c^T t0.
 
-:class:`TorqueFreeAssembler` uses the kernel when the controller's objectives are exactly these
-(with scalar weights on the tau terms), and the term-by-term builder otherwise. The tests check
-that both give the same QP on the ticks of a recorded roll.
+:class:`TorqueFreeAssembler` uses the kernel when the controller's objectives include these (with
+scalar weights on the tau terms) and every other objective's terms are rows on the accelerations
+alone (contact-independent); otherwise the term-by-term builder. The tests check that both give
+the same QP on the ticks of a recorded roll.
 """
 import numpy as np
 
@@ -43,7 +45,7 @@ KNOWN = (LinearMomentumObjective, AngularMomentumObjective, PoseObjective, Blend
 
 
 @njit
-def assemble(M, h, J, v, dt, Ag, momentum_b, momentum_w, tau_d, pose_w, blend_d, tau_b, blend_w,
+def assemble(M, h, J, v, dt, rows, rows_b, rows_w, tau_d, pose_w, blend_d, tau_b, blend_w,
              zero_work_w, reg_a, reg_tau, reg_gamma, reg_lam, mu, effort, a_lo, a_hi):
     """The torque-free QP's (H, g, A, b, C, l, u, lb, ub, T) over y = (gamma, a, lambda).
 
@@ -51,8 +53,9 @@ def assemble(M, h, J, v, dt, Ag, momentum_b, momentum_w, tau_d, pose_w, blend_d,
         M, h: joint-space inertia (symmetric) and nonlinear effects, shapes (nv, nv), (nv,).
         J: contact point Jacobians, stacked rows (t1, t2, n) per point, shape (3P, nv).
         v, dt: velocity and control period of the zero-work rows.
-        Ag, momentum_b, momentum_w: centroidal momentum matrix (6, nv), the momentum rows'
-            right-hand side (6,) and weights (6,) (zero for a half without a target).
+        rows, rows_b, rows_w: the rows on a of the momentum objectives (Ag, shape (6, nv), zero
+            weight for a half without a target) and of any other objective on a: R (r, nv),
+            right-hand side (r,) and weights (r,).
         tau_d, pose_w: Eq. 6's torques and the pose weight (0 without a pose).
         blend_d, tau_b, blend_w: tau_a - tau_b, tau_b and the blend weight (0 without a blend).
         zero_work_w: Wv. reg_a, reg_tau, reg_gamma, reg_lam: the regularization weights.
@@ -96,14 +99,14 @@ def assemble(M, h, J, v, dt, Ag, momentum_b, momentum_w, tau_d, pose_w, blend_d,
         H[0, 1 + k] = cK[k]
         H[1 + k, 0] = cK[k]
         g[1 + k] = gz[k]
-    # momentum rows and zero-work rows, on a
-    WAg = np.empty((6, nv))
-    for r in range(6):
+    # the rows on a (momentum and others) and the zero-work rows
+    WR = np.empty((rows.shape[0], nv))
+    for r in range(rows.shape[0]):
         for k in range(nv):
-            WAg[r, k] = momentum_w[r] * Ag[r, k]
+            WR[r, k] = rows_w[r] * rows[r, k]
     Jv = np.dot(J, v)
-    H_aa = np.dot(Ag.T, WAg) + (zero_work_w * dt * dt) * np.dot(J.T, J)
-    g_a = (zero_work_w * dt) * np.dot(J.T, Jv) - np.dot(WAg.T, momentum_b)
+    H_aa = np.dot(rows.T, WR) + (zero_work_w * dt * dt) * np.dot(J.T, J)
+    g_a = (zero_work_w * dt) * np.dot(J.T, Jv) - np.dot(WR.T, rows_b)
     for i in range(nv):
         for k in range(nv):
             H[1 + i, 1 + k] += H_aa[i, k]
@@ -159,7 +162,10 @@ class TorqueFreeAssembler:
     def __init__(self, objectives):
         self.objectives = objectives
         self.by_type = {type(o): o for o in objectives}
-        self.compiled = (len(objectives) == len(KNOWN) and set(self.by_type) == set(KNOWN)
+        # objectives the kernel takes as plain rows on a (each must say so per tick, see build)
+        self.others = [o for o in objectives if type(o) not in KNOWN]
+        self.compiled = (len(objectives) == len(self.by_type) and set(KNOWN) <= set(self.by_type)
+                         and all(not getattr(o, 'uses_points', True) for o in self.others)
                          and all(np.isscalar(self.by_type[t].weight)
                                  for t in (PoseObjective, BlendObjective, ZeroWorkObjective,
                                            ForceRegularizationObjective)))
@@ -179,35 +185,47 @@ class TorqueFreeAssembler:
             return build_torque_free_problem(ctx, self.objectives)
         fixed = ctx.fixed
         if not (isinstance(fixed, _Targets) and fixed.assembler is self):
-            fixed = ctx.fixed = self._targets(ctx)
+            fixed = self._targets(ctx)
+            if fixed is None:   # another objective's terms are not rows on a alone
+                ctx.fixed = None
+                return build_torque_free_problem(ctx, self.objectives)
+            ctx.fixed = fixed
         robot, vs = ctx.robot, ctx.vars
         by_type = self.by_type
         reg = by_type[RegularizationObjective].weights
         a_lo, a_hi = joint_acceleration_bounds(ctx)
         H, g, A, b, C, l, u, lb, ub, T = assemble(
-            ctx.M, ctx.h, ctx.points.stacked_jacobian(), ctx.v, ctx.dt, ctx.Ag, fixed.momentum_b,
-            fixed.momentum_w, fixed.tau_d, fixed.pose_w, fixed.blend_d, fixed.tau_b,
+            ctx.M, ctx.h, ctx.points.stacked_jacobian(), ctx.v, ctx.dt, fixed.rows, fixed.rows_b,
+            fixed.rows_w, fixed.tau_d, fixed.pose_w, fixed.blend_d, fixed.tau_b,
             fixed.blend_w, float(by_type[ZeroWorkObjective].weight), float(reg[0]),
             float(reg[1]), float(reg[2]), float(by_type[ForceRegularizationObjective].weight),
-            float(robot.friction),
-            robot.effort_limit, a_lo, a_hi)
+            float(robot.friction), robot.effort_limit, a_lo, a_hi)
         return TorqueFreeProblem(H, g, A, b, C, l, u, lb, ub, vs, T, ctx.h[6:], ctx,
                                  self.objectives)
 
     def _targets(self, ctx):
-        """The contact-independent inputs of the kernel (shared by both passes of a tick)."""
+        """The contact-independent inputs of the kernel (shared by both passes of a tick), or
+        None when another objective's terms are not rows on the accelerations alone."""
         by_type, na = self.by_type, ctx.vars.na
         lin = by_type[LinearMomentumObjective].target(ctx)
         ang = by_type[AngularMomentumObjective].target(ctx)
         zero3 = np.zeros(3)
-        momentum_b = np.concatenate((zero3 if lin is None else lin, zero3 if ang is None else ang))
+        rows, rows_b = ctx.Ag, np.concatenate((zero3 if lin is None else lin,
+                                               zero3 if ang is None else ang))
+        rows_w = self._momentum_w[lin is not None, ang is not None]
+        if self.others:
+            terms = [t for o in self.others for t in o.terms(ctx)]
+            if any(t.cols != ctx.vars.a or t.A is None for t in terms):
+                return None
+            rows = np.vstack([rows] + [t.A for t in terms])
+            rows_b = np.concatenate([rows_b] + [t.b for t in terms])
+            rows_w = np.concatenate([rows_w] + [np.broadcast_to(t.w, t.b.shape) for t in terms])
         pose, blend = by_type[PoseObjective], by_type[BlendObjective]
         tau_d = pose.target(ctx)
         blend_target = blend.target(ctx)
         zeros = np.zeros(na)
         blend_d, tau_b = (zeros, zeros) if blend_target is None else blend_target
-        return _Targets(self, momentum_b, self._momentum_w[lin is not None, ang is not None],
-                        zeros if tau_d is None else tau_d,
+        return _Targets(self, rows, rows_b, rows_w, zeros if tau_d is None else tau_d,
                         0.0 if tau_d is None else float(pose.weight),
                         blend_d, tau_b, 0.0 if blend_target is None else float(blend.weight))
 
@@ -215,11 +233,10 @@ class TorqueFreeAssembler:
 class _Targets:
     """What the objectives give the kernel at one tick (``ctx.fixed`` of the compiled path)."""
 
-    __slots__ = ('assembler', 'momentum_b', 'momentum_w', 'tau_d', 'pose_w', 'blend_d', 'tau_b',
+    __slots__ = ('assembler', 'rows', 'rows_b', 'rows_w', 'tau_d', 'pose_w', 'blend_d', 'tau_b',
                  'blend_w')
 
-    def __init__(self, assembler, momentum_b, momentum_w, tau_d, pose_w, blend_d, tau_b,
-                 blend_w):
-        self.assembler, self.momentum_b, self.momentum_w = assembler, momentum_b, momentum_w
+    def __init__(self, assembler, rows, rows_b, rows_w, tau_d, pose_w, blend_d, tau_b, blend_w):
+        self.assembler, self.rows, self.rows_b, self.rows_w = assembler, rows, rows_b, rows_w
         self.tau_d, self.pose_w, self.blend_d, self.tau_b = tau_d, pose_w, blend_d, tau_b
         self.blend_w = blend_w
