@@ -19,6 +19,10 @@ blend:                        # Eq. 7, between two reference poses
   kd: 20.0                    # 1/s
 zero_work:                    # v_{t+h} = J (v + h a) -> 0
   weight: 1000.0
+symmetry:                     # not in the paper: I_p (a_l - s a_r) = I_p (-kp d - kd d_dot) for each
+  weight: 0.0                 #   mirrored joint pair l_*/r_*, d = theta_l - s theta_r; 0 = off
+  kp: 100.0                   # 1/s²
+  kd: 20.0                    # 1/s
 joint_limits:                 # position limits as bounds on the joint accelerations
   margin: 0.02                # rad kept clear of each limit
   horizon: null               # s: the new joint rate may not carry a joint past its margin within

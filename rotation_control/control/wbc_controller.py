@@ -26,6 +26,7 @@ from rotation_control.control.objectives.blend_tracker import BlendObjective
 from rotation_control.control.objectives.momentum import (AngularMomentumObjective,
                                                           LinearMomentumObjective)
 from rotation_control.control.objectives.pose_tracker import PoseObjective
+from rotation_control.control.objectives.symmetry import SymmetryObjective
 from rotation_control.control.objectives.zero_work import (ForceRegularizationObjective,
                                                            RegularizationObjective,
                                                            ZeroWorkObjective)
@@ -110,6 +111,11 @@ class WholeBodyController:
             RegularizationObjective(),
             ForceRegularizationObjective(),
         ]
+        # not in the paper (see objectives/symmetry.py); left out at weight 0, so the behaviors
+        # that do not ask for it keep the compiled assembly of exactly the paper's objectives
+        symmetry = cfg.get('symmetry', {})
+        if np.any(np.asarray(symmetry.get('weight', 0.0)) > 0):
+            self.objectives.append(SymmetryObjective(**symmetry))
         self.supervisor = ContactSupervisor(robot, **cfg['supervisor'])
         self.contact_points = ContactPointFinder(robot)
         self.solver = solver or ProxQpSolver()

@@ -1,0 +1,109 @@
+"""Left/right symmetry of mirrored joint pairs: not in the paper.
+
+The paper's objectives (Eqs. 3-7) contain nothing that keeps the two sides of the body alike: a
+symmetric behavior stays symmetric only as long as the state does. A forward roll is unstable in
+its mirror-antisymmetric modes: the supervisor's hard thresholds split a near-symmetric pair of
+contacts (one foot held by the zero-work condition, the other left to the physics) and the
+one-sided control tips the body out of the sagittal plane, so a difference of 1e-5 rad between the
+hips grows to a fall within two cycles (README, forward roll). This objective rejects that mode
+actively: for every mirrored pair of joints ``l_<name>``/``r_<name>`` it drives the pair's
+difference d = theta_l - s theta_r to zero with a spring-damper on the accelerations,
+
+    E_S = 1/2 sum_pairs w ||I_p ((a_l - s a_r) - (-kp d - kd d_dot))||^2,
+
+where s is the mirror sign of the pair (+1 when the mirror image of a rotation of the left joint
+is the same rotation of the right joint, as for pitch axes parallel to the sagittal plane's
+normal; -1 for roll and yaw axes, which the mirror reverses) and I_p the mean of the pair's
+diagonal joint inertias, so the gains are in [1/s^2], [1/s] and a weight means what it means for
+the pose tracker (Eq. 6). The signs come from the joint axes in the model (see
+:func:`mirror_pairs`), not from the names.
+
+It has no target from the behavior: ``weight: 0`` (config/wbc.yaml's default) leaves it out of the
+controller altogether.
+"""
+import numpy as np
+import pinocchio as pin
+
+from rotation_control.control.objectives import term
+
+MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) plane
+
+
+def mirror_pairs(robot, prefixes=('l_', 'r_'), tolerance=1e-6):
+    """Mirrored joint pairs of `robot`: (left indices, right indices, signs), arrays of shape (p,).
+
+    A joint ``l_<name>`` pairs with ``r_<name>``. The sign s makes theta_l = s theta_r the mirror
+    image: with both joints' world axes u_l, u_r in the neutral configuration, the reflection M of
+    a rotation about u_l by theta is the rotation about -M u_l (an axis is a pseudovector) by
+    theta, so s = -u_r . (M u_l), which must be +-1 (an error otherwise: the model is not
+    mirror-symmetric there).
+    """
+    left, right = prefixes
+    names = list(robot.joint_names)
+    model = robot.model
+    data = model.createData()
+    q0 = pin.neutral(model)
+    pin.computeJointJacobians(model, data, q0)
+    il, ir, signs = [], [], []
+    for i, name in enumerate(names):
+        if not name.startswith(left) or right + name[len(left):] not in names:
+            continue
+        j = names.index(right + name[len(left):])
+        u_l, u_r = _world_axis(model, data, name), _world_axis(model, data, names[j])
+        s = -float(u_r @ (MIRROR @ u_l))
+        if abs(abs(s) - 1.0) > tolerance:
+            raise ValueError(f"joints {name} and {names[j]} are not mirror images "
+                             f"(axes {u_l.round(3)}, {u_r.round(3)})")
+        il.append(i)
+        ir.append(j)
+        signs.append(np.sign(s))
+    return np.array(il, dtype=int), np.array(ir, dtype=int), np.array(signs)
+
+
+def _world_axis(model, data, joint_name):
+    """World-frame rotation axis of a one-dof revolute joint (after computeJointJacobians)."""
+    jid = model.getJointId(joint_name)
+    J = pin.getJointJacobian(model, data, jid, pin.ReferenceFrame.WORLD)
+    axis = J[3:, model.joints[jid].idx_v]
+    return axis / np.linalg.norm(axis)
+
+
+def pair_differences(q, v, pairs):
+    """(d, d_dot) of each pair: theta_l - s theta_r and its rate, from the full q and v."""
+    il, ir, s = pairs
+    return q[7 + il] - s * q[7 + ir], v[6 + il] - s * v[6 + ir]
+
+
+class SymmetryObjective:
+    """E_S above on every mirrored joint pair of the robot."""
+
+    name = 'symmetry'
+    uses_points = False
+
+    def __init__(self, kp=0.0, kd=0.0, weight=0.0):
+        self.kp, self.kd, self.weight = float(kp), float(kd), weight
+        self._robot, self._pairs = None, None
+
+    def pairs(self, robot):
+        """:func:`mirror_pairs` of `robot`, resolved once."""
+        if robot is not self._robot:
+            self._robot, self._pairs = robot, mirror_pairs(robot)
+        return self._pairs
+
+    def rows(self, ctx):
+        """(A over a, b) of the rows A a = b: I_p (a_l - s a_r) = I_p (-kp d - kd d_dot)."""
+        pairs = self.pairs(ctx.robot)
+        il, ir, s = pairs
+        scale = 0.5 * (ctx.joint_inertia[il] + ctx.joint_inertia[ir])
+        rows = np.arange(il.size)
+        A = np.zeros((il.size, ctx.robot.nv))
+        A[rows, 6 + il] = scale
+        A[rows, 6 + ir] = -s * scale
+        d, d_dot = pair_differences(ctx.q, ctx.v, pairs)
+        return A, scale * (-self.kp * d - self.kd * d_dot)
+
+    def terms(self, ctx):
+        A, b = self.rows(ctx)
+        if A.shape[0] == 0:
+            return []
+        return [term(self.name, A, b, self.weight, ctx.vars.a)]
