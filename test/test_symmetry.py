@@ -1,8 +1,7 @@
-"""Left/right symmetry (not in the paper): mirrored joint pairs, their signs, the objective's rows,
-and the supervisor's mirror-pair test."""
+"""Left/right joint symmetry (not in the paper): mirrored joint pairs, their signs, the objective's
+rows, and that weight 0 leaves it out."""
 import numpy as np
 import pinocchio as pin
-import pytest
 
 from rotation_control.control.objectives.symmetry import (MIRROR, SymmetryObjective, mirror_pairs,
                                                           pair_differences)
