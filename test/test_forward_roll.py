@@ -77,21 +77,40 @@ def test_every_tick_solved_its_qp(roll):
     assert report['qp_failures'] == 0, report
 
 
-@pytest.mark.xfail(strict=True, reason='open (issue 3): the roll is a finely tuned trajectory, not yet a '
-                   'robust controller: a 1e-5 rad offset of one hip roll joint at the start ends it '
-                   'within two cycles (out of plane, or back onto the back)')
-def test_survives_a_small_asymmetry_at_the_start(robot):
+def _offset_roll(robot, offsets):
+    """Roll report of the behavior started with joint angles offset by `offsets` {joint: rad}."""
     behavior = make_behavior('forward_roll', robot)
     start = behavior.initial_state
 
     def offset():
         q, v = start()
         q = q.copy()
-        q[7 + robot.joint_index('l_hip_roll')] += 1e-5
+        for joint, delta in offsets.items():
+            q[7 + robot.joint_index(joint)] += delta
         return q, v
 
     behavior.initial_state = offset
     log = Runner(robot, make_backend('mujoco', robot), behavior).run(DURATION)
-    report = roll_report(log, robot, joint_tolerance=JOINT_TOLERANCE)
+    return roll_report(log, robot, joint_tolerance=JOINT_TOLERANCE)
+
+
+@pytest.mark.parametrize('delta', [1e-5, -1e-5])
+def test_survives_a_small_asymmetry_at_the_start(robot, delta):
+    """A 1e-5 rad offset of one hip roll joint (MuJoCo's first step makes it about 1e-3 rad
+    between the legs): the symmetry objective keeps the roll going and in the plane."""
+    report = _offset_roll(robot, {'l_hip_roll': delta})
+    assert report['cycles'] >= MIN_CYCLES, report
+    assert report['max_out_of_plane_deg'] < MAX_OUT_OF_PLANE_DEG, report
+
+
+@pytest.mark.xfail(strict=True, reason='open (issue 3): the roll is still sensitive in the sagittal '
+                   'plane: other 1e-5 rad offsets, even a symmetric one of both hip pitches, change '
+                   'the first landing (over the hands again instead of back onto the feet) and end '
+                   'the roll (it falls back or leaves the plane)')
+@pytest.mark.parametrize('offsets', [{'l_ankle_roll': 1e-5},
+                                     {'l_hip_pitch': 1e-5, 'r_hip_pitch': 1e-5}],
+                         ids=['ankle_roll', 'both_hip_pitch'])
+def test_survives_other_small_offsets_at_the_start(robot, offsets):
+    report = _offset_roll(robot, offsets)
     assert report['cycles'] >= MIN_CYCLES, report
     assert report['max_out_of_plane_deg'] < MAX_OUT_OF_PLANE_DEG, report
