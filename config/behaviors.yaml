@@ -52,7 +52,7 @@ forward_roll:         # Sections V-VIII-A: AV and CM velocity set once; style fr
     zero_work: {weight: 1000.0}
     # Not in the paper (control/objectives/symmetry.py): mirrored joint pairs pulled together. The
     # roll amplifies any left/right difference (MuJoCo's first step turns a 1e-5 rad hip-roll
-    # offset into 1e-3 rad); with this term the pairs stay within about 0.1 rad instead of 1-2 rad.
+    # offset into 1e-3 rad); with this term the pairs stay within 0.24 rad instead of 2.2 rad.
     # Weight and gains were chosen among 9 settings around them (README, forward roll): the roll
     # stays sensitive in the sagittal plane, so the setting matters as much as the others here.
     symmetry: {weight: 300.0, kp: 100.0, kd: 20.0}
