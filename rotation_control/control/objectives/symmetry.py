@@ -18,6 +18,10 @@ diagonal joint inertias, so the gains are in [1/s^2], [1/s] and a weight means w
 the pose tracker (Eq. 6). The signs come from the joint axes in the model (see
 :func:`mirror_pairs`), not from the names.
 
+It acts on the joints only: a trunk tilted out of the plane (and the world-frame asymmetry of the
+limbs that follows from it with symmetric joints) is left to Eq. 4's excursion spring on the
+out-of-plane axes. Below the solver's tolerance (d of about 1e-6 rad) it cannot act at all.
+
 It has no target from the behavior: ``weight: 0`` (config/wbc.yaml's default) leaves it out of the
 controller altogether.
 """
