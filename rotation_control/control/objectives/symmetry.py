@@ -20,7 +20,8 @@ the pose tracker (Eq. 6). The signs come from the joint axes in the model (see
 
 It acts on the joints only: a trunk tilted out of the plane (and the world-frame asymmetry of the
 limbs that follows from it with symmetric joints) is left to Eq. 4's excursion spring on the
-out-of-plane axes. Below the solver's tolerance (d of about 1e-6 rad) it cannot act at all.
+out-of-plane axes. Nor does it act on differences far below the solver's tolerance: in the
+unperturbed MuJoCo roll d grows from 1e-15 to 4e-6 rad over 6 s alike with and without it.
 
 It has no target from the behavior: ``weight: 0`` (config/wbc.yaml's default) leaves it out of the
 controller altogether.
