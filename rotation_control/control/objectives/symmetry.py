@@ -5,9 +5,9 @@ symmetric behavior stays symmetric only as long as the state does. A forward rol
 its mirror-antisymmetric modes: the supervisor's hard thresholds split a near-symmetric pair of
 contacts (one foot held by the zero-work condition, the other left to the physics) and the
 one-sided control tips the body out of the sagittal plane, so a difference of 1e-5 rad between the
-hips grows to a fall within two cycles (README, forward roll). This objective rejects that mode
-actively: for every mirrored pair of joints ``l_<name>``/``r_<name>`` it drives the pair's
-difference d = theta_l - s theta_r to zero with a spring-damper on the accelerations,
+hips grows to a fall within two cycles (README, forward roll). This objective acts on the joints'
+part of that mode: for every mirrored pair of joints ``l_<name>``/``r_<name>`` it drives the
+pair's difference d = theta_l - s theta_r to zero with a spring-damper on the accelerations,
 
     E_S = 1/2 sum_pairs w ||I_p ((a_l - s a_r) - (-kp d - kd d_dot))||^2,
 
