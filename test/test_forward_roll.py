@@ -103,12 +103,15 @@ def test_survives_a_small_asymmetry_at_the_start(robot, delta):
     assert report['max_out_of_plane_deg'] < MAX_OUT_OF_PLANE_DEG, report
 
 
-@pytest.mark.xfail(strict=True, reason='open (issue 3): the roll is still sensitive in the sagittal '
-                   'plane: other 1e-5 rad offsets, even a mirror-symmetric one of both hip pitches, '
-                   'change the first landing (over the hands again instead of back onto the feet) '
-                   'and end the roll (it falls back or leaves the plane); and a purely '
-                   'antisymmetric one (both hip rolls the same way) tips the body sideways although '
-                   'the symmetry objective keeps the joints together')
+OPEN_OFFSETS = ('open (issue 3): the roll is still sensitive in the sagittal plane: other 1e-5 '
+                'rad offsets, even a mirror-symmetric one of both hip pitches, change the first '
+                'landing (over the hands again instead of back onto the feet) and end the roll '
+                '(it falls back or leaves the plane); and a purely antisymmetric one (both hip '
+                'rolls the same way) tips the body sideways although the symmetry objective keeps '
+                'the joints together')
+
+
+@pytest.mark.xfail(strict=True, reason=OPEN_OFFSETS)
 @pytest.mark.parametrize('offsets', [{'l_ankle_roll': 1e-5},
                                      {'l_hip_pitch': 1e-5, 'r_hip_pitch': 1e-5},
                                      {'l_hip_roll': 1e-5, 'r_hip_roll': 1e-5}],
