@@ -98,11 +98,11 @@ def test_rows_vanish_on_a_mirror_symmetric_state_and_feed_back_an_asymmetric_one
 
 
 def test_weight_zero_leaves_the_objective_out(robot):
-    """The default (config/wbc.yaml) keeps the paper's objectives only, so the compiled assembly
-    stays on; a positive weight adds the objective (and the term-by-term assembly)."""
+    """The default (config/wbc.yaml) keeps the paper's objectives only; a positive weight adds
+    the objective, whose rows on the accelerations the compiled assembly takes as well."""
     off = WholeBodyController(robot, load_config())
     assert not any(isinstance(o, SymmetryObjective) for o in off.objectives)
     assert off.assembler.compiled
     on = WholeBodyController(robot, load_config({'symmetry': {'weight': 1.0}}))
     assert sum(isinstance(o, SymmetryObjective) for o in on.objectives) == 1
-    assert not on.assembler.compiled
+    assert on.assembler.compiled

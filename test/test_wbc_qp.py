@@ -299,50 +299,28 @@ def _same_qp(a, b, rtol=1e-12):
         np.testing.assert_allclose(x[finite], y[finite], rtol=0, atol=rtol * scale, err_msg=key)
 
 
-def _paper_roll_controller(robot):
-    """The forward roll's controller with only the paper's objectives (its symmetry objective,
-    which the compiled kernel does not know yet, off): the one the compiled assembly serves."""
-    from rotation_control.config_files import load_yaml
-    from rotation_control.control.wbc_controller import load_config
-    overrides = dict(load_yaml('behaviors.yaml')[0]['forward_roll']['controller'])
-    overrides['symmetry'] = {'weight': 0.0}
-    controller = WholeBodyController(robot, load_config(overrides))
-    assert controller.assembler.compiled
-    return controller
-
-
 def test_compiled_assembly_equals_the_term_by_term_qp(robot, roll_qps):
-    """The compiled torque-free QP (control/torque_free_assembly) is the QP that the objectives'
-    terms give, built term by term and by eliminating tau from the full QP, on every tick of a
-    recorded roll, both passes."""
+    """The controller's compiled torque-free QP (control/torque_free_assembly) is the QP that the
+    objectives' terms give, built term by term and by eliminating tau from the full QP, on every
+    tick of a recorded roll, both passes; the roll's symmetry objective (rows on a, not in the
+    paper) is part of the compiled assembly."""
+    from rotation_control.control.objectives.symmetry import SymmetryObjective
     from rotation_control.control.torque_elimination import (build_torque_free_problem,
                                                               eliminate_torques)
     from rotation_control.control.wbc_problem import build_problem
-    controller = _paper_roll_controller(robot)
+    controller = make_behavior('forward_roll', robot).controller
+    assert controller.assembler.compiled
+    assert any(isinstance(o, SymmetryObjective) for o in controller.objectives)
     checked = 0
     for _, _, out in roll_qps:
-        ctx = replace(out.qp.context, fixed=None)
-        qp = controller.build(ctx)
-        _same_qp(qp, build_torque_free_problem(replace(ctx, fixed=None), qp.objectives))
+        qp = out.qp
+        assert type(qp.context.fixed).__name__ == '_Targets'   # built by the kernel
+        ctx = replace(qp.context, fixed=None)
+        _same_qp(qp, build_torque_free_problem(ctx, qp.objectives))
         _same_qp(qp, eliminate_torques(build_problem(replace(ctx, fixed=None), qp.objectives)))
         np.testing.assert_array_equal(qp.T, eliminate_torques(qp.full).T)
         checked += 1
     assert checked == len(roll_qps)
-
-
-def test_the_roll_with_its_symmetry_objective_builds_term_by_term(robot, roll_qps):
-    """The forward roll's own controller has the symmetry objective, so it uses the term-by-term
-    builder; that QP is the full QP with tau eliminated."""
-    from rotation_control.control.objectives.symmetry import SymmetryObjective
-    from rotation_control.control.torque_elimination import eliminate_torques
-    from rotation_control.control.wbc_problem import build_problem
-    controller = make_behavior('forward_roll', robot).controller
-    assert any(isinstance(o, SymmetryObjective) for o in controller.objectives)
-    assert not controller.assembler.compiled
-    for _, _, out in roll_qps[::10]:
-        qp = out.qp
-        ctx = replace(qp.context, fixed=None)
-        _same_qp(qp, eliminate_torques(build_problem(ctx, qp.objectives)))
 
 
 def test_assembler_falls_back_to_the_terms_for_other_objectives(robot, roll_qps):
@@ -352,7 +330,7 @@ def test_assembler_falls_back_to_the_terms_for_other_objectives(robot, roll_qps)
     cfg = load_config({'pose': {'weight': [1.0] * robot.na}})
     controller = WholeBodyController(robot, cfg)
     assert not controller.assembler.compiled
-    assert _paper_roll_controller(robot).assembler.compiled
+    assert make_behavior('forward_roll', robot).controller.assembler.compiled
     ctx = replace(roll_qps[30][2].qp.context, fixed=None)
     qp = controller.build(ctx)
     full = ProxQpSolver().solve(qp.full)

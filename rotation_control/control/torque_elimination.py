@@ -139,7 +139,9 @@ def build_torque_free_problem(ctx, objectives):
     ny = vs.n - na
     fixed = ctx.fixed
     if not isinstance(fixed, FixedBlock) or fixed.objectives is not objectives:
-        fixed = ctx.fixed = fixed_block(ctx, objectives)
+        fixed = fixed_block(ctx, objectives)
+        if ctx.fixed is None:   # kept for the tick's other pass (not over another builder's)
+            ctx.fixed = fixed
     split = torque_split(fixed, na)
     J = ctx.points.stacked_jacobian()               # (3P, nv)
     T = np.zeros((na, ny))                            # tau = T y + t0 (nothing on gamma)

@@ -212,7 +212,9 @@ def build_problem(ctx, objectives):
     n, n0, robot = vs.n, vs.n_fixed, ctx.robot
     fixed = ctx.fixed
     if not isinstance(fixed, FixedBlock) or fixed.objectives is not objectives:
-        fixed = ctx.fixed = fixed_block(ctx, objectives)
+        fixed = fixed_block(ctx, objectives)
+        if ctx.fixed is None:   # kept for the tick's other pass (not over another builder's)
+            ctx.fixed = fixed
     H = np.zeros((n, n))
     g = np.zeros(n)
     H[:n0, :n0] = fixed.H
