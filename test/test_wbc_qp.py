@@ -344,12 +344,13 @@ def test_kernels_are_compiled_once_before_the_first_tick(robot):
     controller is made; a roll's ticks then add none (a new one would compile mid-run)."""
     from rotation_control.control import (contact_points, contact_supervisor,
                                           torque_free_assembly, wbc_controller, wbc_problem)
+    from rotation_control.control.objectives import symmetry
     from rotation_control.indices import centroidal
     from rotation_control.model import joint_tree
     kernels = [wbc_problem._acceleration_bounds, torque_free_assembly.assemble,
                contact_points.near_corners, contact_supervisor.geometry_wrenches,
                contact_supervisor.loaded_geometries, wbc_controller.dynamics_terms,
-               centroidal.solve_3x3, joint_tree.joint_placements]
+               centroidal.solve_3x3, joint_tree.joint_placements, symmetry._rows]
     behavior = make_behavior('forward_roll', robot)
     before = {k.__name__: list(k.signatures) for k in kernels}
     assert all(before.values()), before

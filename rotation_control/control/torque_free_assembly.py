@@ -7,7 +7,7 @@ config/wbc.yaml the rows are known in advance, and this module assembles the sam
 one numba call from what each objective computes per tick (its ``target``):
 
     momentum (Eqs. 3, 4)   Ag a = b_m                        on a,          weights w_m per row
-    any other objective    R a = b_R (its terms' rows)       on a only,     weights w_R per row
+    any other objective    R a = b_R (its terms' rows)       on a only,     weight w_R
     pose (Eqs. 5, 6)       tau = tau_d                       on tau,        weight w_p
     blend (Eq. 7)          (tau_a - tau_b) gamma - tau = -tau_b  on (tau, gamma), weight w_b
     zero work (Section V)  h J a = -J v                      on a,          weight Wv
@@ -45,17 +45,19 @@ KNOWN = (LinearMomentumObjective, AngularMomentumObjective, PoseObjective, Blend
 
 
 @njit
-def assemble(M, h, J, v, dt, rows, rows_b, rows_w, tau_d, pose_w, blend_d, tau_b, blend_w,
-             zero_work_w, reg_a, reg_tau, reg_gamma, reg_lam, mu, effort, a_lo, a_hi):
+def assemble(M, h, J, v, dt, rows, rows_b, rows_w, extra, extra_b, extra_w, tau_d, pose_w,
+             blend_d, tau_b, blend_w, zero_work_w, reg_a, reg_tau, reg_gamma, reg_lam, mu, effort,
+             a_lo, a_hi):
     """The torque-free QP's (H, g, A, b, C, l, u, lb, ub, T) over y = (gamma, a, lambda).
 
     Args:
         M, h: joint-space inertia (symmetric) and nonlinear effects, shapes (nv, nv), (nv,).
         J: contact point Jacobians, stacked rows (t1, t2, n) per point, shape (3P, nv).
         v, dt: velocity and control period of the zero-work rows.
-        rows, rows_b, rows_w: the rows on a of the momentum objectives (Ag, shape (6, nv), zero
-            weight for a half without a target) and of any other objective on a: R (r, nv),
-            right-hand side (r,) and weights (r,).
+        rows, rows_b, rows_w: the rows on a of the momentum objectives: Ag, shape (6, nv), their
+            right-hand side (6,) and weights (6,) (zero for a half without a target).
+        extra, extra_b, extra_w: the rows on a of any other objective, R (r, nv) (r may be 0),
+            their right-hand side (r,) and one weight.
         tau_d, pose_w: Eq. 6's torques and the pose weight (0 without a pose).
         blend_d, tau_b, blend_w: tau_a - tau_b, tau_b and the blend weight (0 without a blend).
         zero_work_w: Wv. reg_a, reg_tau, reg_gamma, reg_lam: the regularization weights.
@@ -107,6 +109,9 @@ def assemble(M, h, J, v, dt, rows, rows_b, rows_w, tau_d, pose_w, blend_d, tau_b
     Jv = np.dot(J, v)
     H_aa = np.dot(rows.T, WR) + (zero_work_w * dt * dt) * np.dot(J.T, J)
     g_a = (zero_work_w * dt) * np.dot(J.T, Jv) - np.dot(WR.T, rows_b)
+    if extra.shape[0]:
+        H_aa += extra_w * np.dot(extra.T, extra)
+        g_a -= extra_w * np.dot(extra.T, extra_b)
     for i in range(nv):
         for k in range(nv):
             H[1 + i, 1 + k] += H_aa[i, k]
@@ -164,6 +169,7 @@ class TorqueFreeAssembler:
         self.by_type = {type(o): o for o in objectives}
         # objectives the kernel takes as plain rows on a (each must say so per tick, see build)
         self.others = [o for o in objectives if type(o) not in KNOWN]
+        self._no_rows = None
         self.compiled = (len(objectives) == len(self.by_type) and set(KNOWN) <= set(self.by_type)
                          and all(not getattr(o, 'uses_points', True) for o in self.others)
                          and all(np.isscalar(self.by_type[t].weight)
@@ -195,8 +201,9 @@ class TorqueFreeAssembler:
         reg = by_type[RegularizationObjective].weights
         a_lo, a_hi = joint_acceleration_bounds(ctx)
         H, g, A, b, C, l, u, lb, ub, T = assemble(
-            ctx.M, ctx.h, ctx.points.stacked_jacobian(), ctx.v, ctx.dt, fixed.rows, fixed.rows_b,
-            fixed.rows_w, fixed.tau_d, fixed.pose_w, fixed.blend_d, fixed.tau_b,
+            ctx.M, ctx.h, ctx.points.stacked_jacobian(), ctx.v, ctx.dt, ctx.Ag, fixed.rows_b,
+            fixed.rows_w, fixed.extra, fixed.extra_b, fixed.extra_w, fixed.tau_d, fixed.pose_w,
+            fixed.blend_d, fixed.tau_b,
             fixed.blend_w, float(by_type[ZeroWorkObjective].weight), float(reg[0]),
             float(reg[1]), float(reg[2]), float(by_type[ForceRegularizationObjective].weight),
             float(robot.friction), robot.effort_limit, a_lo, a_hi)
@@ -210,33 +217,50 @@ class TorqueFreeAssembler:
         lin = by_type[LinearMomentumObjective].target(ctx)
         ang = by_type[AngularMomentumObjective].target(ctx)
         zero3 = np.zeros(3)
-        rows, rows_b = ctx.Ag, np.concatenate((zero3 if lin is None else lin,
-                                               zero3 if ang is None else ang))
+        rows_b = np.concatenate((zero3 if lin is None else lin, zero3 if ang is None else ang))
         rows_w = self._momentum_w[lin is not None, ang is not None]
-        if self.others:
-            terms = [t for o in self.others for t in o.terms(ctx)]
-            if any(t.cols != ctx.vars.a or t.A is None for t in terms):
-                return None
-            rows = np.vstack([rows] + [t.A for t in terms])
-            rows_b = np.concatenate([rows_b] + [t.b for t in terms])
-            rows_w = np.concatenate([rows_w] + [np.broadcast_to(t.w, t.b.shape) for t in terms])
+        extra = self._extra_rows(ctx)
+        if extra is None:
+            return None
         pose, blend = by_type[PoseObjective], by_type[BlendObjective]
         tau_d = pose.target(ctx)
         blend_target = blend.target(ctx)
         zeros = np.zeros(na)
         blend_d, tau_b = (zeros, zeros) if blend_target is None else blend_target
-        return _Targets(self, rows, rows_b, rows_w, zeros if tau_d is None else tau_d,
+        return _Targets(self, rows_b, rows_w, *extra, zeros if tau_d is None else tau_d,
                         0.0 if tau_d is None else float(pose.weight),
                         blend_d, tau_b, 0.0 if blend_target is None else float(blend.weight))
+
+    def _extra_rows(self, ctx):
+        """(R, b_R, w_R) of the other objectives' rows on a (none: zero rows), or None when one
+        of their terms is not a row on a alone. An objective with ``rows(ctx)`` -> (R, b) and a
+        scalar weight gives them directly; otherwise its terms are read."""
+        if not self.others:
+            if self._no_rows is None:
+                self._no_rows = (np.zeros((0, ctx.robot.nv)), np.zeros(0), 0.0)
+            return self._no_rows
+        if len(self.others) == 1 and hasattr(self.others[0], 'rows') \
+                and np.isscalar(self.others[0].weight):
+            R, b_R = self.others[0].rows(ctx)
+            return R, b_R, float(self.others[0].weight)
+        terms = [t for o in self.others for t in o.terms(ctx)]
+        if any(t.cols != ctx.vars.a or t.A is None for t in terms):
+            return None
+        # one weight per block: scale each term's rows by sqrt(w) (weights are >= 0)
+        R = np.vstack([t.A * np.sqrt(t.w if np.isscalar(t.w) else t.w[:, None]) for t in terms])
+        b_R = np.concatenate([t.b * np.sqrt(t.w) for t in terms])
+        return R, b_R, 1.0
 
 
 class _Targets:
     """What the objectives give the kernel at one tick (``ctx.fixed`` of the compiled path)."""
 
-    __slots__ = ('assembler', 'rows', 'rows_b', 'rows_w', 'tau_d', 'pose_w', 'blend_d', 'tau_b',
-                 'blend_w')
+    __slots__ = ('assembler', 'rows_b', 'rows_w', 'extra', 'extra_b', 'extra_w', 'tau_d',
+                 'pose_w', 'blend_d', 'tau_b', 'blend_w')
 
-    def __init__(self, assembler, rows, rows_b, rows_w, tau_d, pose_w, blend_d, tau_b, blend_w):
-        self.assembler, self.rows, self.rows_b, self.rows_w = assembler, rows, rows_b, rows_w
+    def __init__(self, assembler, rows_b, rows_w, extra, extra_b, extra_w, tau_d, pose_w,
+                 blend_d, tau_b, blend_w):
+        self.assembler, self.rows_b, self.rows_w = assembler, rows_b, rows_w
+        self.extra, self.extra_b, self.extra_w = extra, extra_b, extra_w
         self.tau_d, self.pose_w, self.blend_d, self.tau_b = tau_d, pose_w, blend_d, tau_b
         self.blend_w = blend_w

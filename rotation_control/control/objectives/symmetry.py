@@ -29,6 +29,7 @@ controller altogether.
 import numpy as np
 import pinocchio as pin
 
+from rotation_control._jit import njit
 from rotation_control.control.objectives import term
 
 MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) plane
@@ -79,6 +80,23 @@ def pair_differences(q, v, pairs):
     return q[7 + il] - s * q[7 + ir], v[6 + il] - s * v[6 + ir]
 
 
+@njit
+def _rows(q, v, joint_inertia, il, ir, s, kp, kd, nv):
+    """The rows of :meth:`SymmetryObjective.rows`, pair by pair (compiled: a control tick
+    builds them, and a dozen numpy calls cost more than the QP assembly they feed)."""
+    A = np.zeros((il.size, nv))
+    b = np.empty(il.size)
+    for k in range(il.size):
+        left, right = il[k], ir[k]
+        scale = 0.5 * (joint_inertia[left] + joint_inertia[right])
+        A[k, 6 + left] = scale
+        A[k, 6 + right] = -s[k] * scale
+        d = q[7 + left] - s[k] * q[7 + right]
+        d_dot = v[6 + left] - s[k] * v[6 + right]
+        b[k] = scale * (-kp * d - kd * d_dot)
+    return A, b
+
+
 class SymmetryObjective:
     """E_S above on every mirrored joint pair of the robot."""
 
@@ -97,15 +115,8 @@ class SymmetryObjective:
 
     def rows(self, ctx):
         """(A over a, b) of the rows A a = b: I_p (a_l - s a_r) = I_p (-kp d - kd d_dot)."""
-        pairs = self.pairs(ctx.robot)
-        il, ir, s = pairs
-        scale = 0.5 * (ctx.joint_inertia[il] + ctx.joint_inertia[ir])
-        rows = np.arange(il.size)
-        A = np.zeros((il.size, ctx.robot.nv))
-        A[rows, 6 + il] = scale
-        A[rows, 6 + ir] = -s * scale
-        d, d_dot = pair_differences(ctx.q, ctx.v, pairs)
-        return A, scale * (-self.kp * d - self.kd * d_dot)
+        il, ir, s = self.pairs(ctx.robot)
+        return _rows(ctx.q, ctx.v, ctx.joint_inertia, il, ir, s, self.kp, self.kd, ctx.robot.nv)
 
     def terms(self, ctx):
         A, b = self.rows(ctx)
