@@ -58,3 +58,19 @@ def test_reference_motion_interpolates_and_wraps_like_np_interp(robot):
     a, b = periodic.blend_poses(0.2, 0.1)
     np.testing.assert_allclose(a, periodic.pose(0.1))
     np.testing.assert_allclose(b, periodic.pose(0.3))
+
+
+def test_by_sim_settings_merge_over_the_section_for_that_simulator_only():
+    """A behavior's by_sim entry changes only what it names, only under that simulator, and an
+    unknown simulator name in it is an error listing the valid ones."""
+    from rotation_control.behaviors import behavior_section
+    from rotation_control.errors import ConfigError
+    section = {'speed': 1.0, 'controller': {'contact_margin': 0.005, 'zero_work': {'weight': 1.0}},
+               'by_sim': {'lcp': {'controller': {'contact_margin': 0.009}}}}
+    lcp = behavior_section(section, 'lcp')
+    assert lcp['controller'] == {'contact_margin': 0.009, 'zero_work': {'weight': 1.0}}
+    assert lcp['speed'] == 1.0 and 'by_sim' not in lcp
+    for other in ('mujoco', None, ''):
+        assert behavior_section(section, other)['controller']['contact_margin'] == 0.005
+    with pytest.raises(ConfigError, match='valid choices: lcp, mujoco'):
+        behavior_section({'by_sim': {'bullet': {}}}, 'lcp')

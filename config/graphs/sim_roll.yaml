@@ -44,11 +44,13 @@ nodes:                       # parameters of each node, wherever it runs
     behavior: ${behavior}
     control_rate: ${control_rate}         # Hz
     touch_height: 0.005      # m (behaviors without a QP)
+    sim: ${sim}              # the behavior's by_sim settings for this simulator
   wbc_controller:
     use_sim_time: true
     robot: ${robot}
     behavior: ${behavior}
     control_rate: ${control_rate}         # Hz
+    sim: ${sim}
   behavior_manager:
     use_sim_time: true
     robot: ${robot}

@@ -17,15 +17,38 @@ BEHAVIORS = {
 }
 
 
-def make_behavior(name, robot, config='behaviors.yaml', dt=1 / 60):
+SIMULATORS = ('mujoco', 'lcp')
+
+
+def make_behavior(name, robot, config='behaviors.yaml', dt=1 / 60, sim=None):
     """Instantiate behavior `name` with its section of the behaviors config.
 
     Args:
         dt: control period [s] the behavior runs at (the QP's zero-work step h).
+        sim: the simulator the robot is in (mujoco | lcp), or None (a real robot): a section's
+            ``by_sim: {<sim>: {...}}`` entries are merged over it (its ``controller`` entries
+            key by key), for what a simulator's contact model asks to differ.
     """
     if name not in BEHAVIORS:
         raise unknown_choice('behavior', name, BEHAVIORS)
     configs, path = load_yaml(config)
     module_name, cls_name = BEHAVIORS[name].split(':')
     cls = getattr(importlib.import_module(module_name), cls_name)
-    return cls(robot, configs.get(name, {}), path, dt=dt)
+    return cls(robot, behavior_section(configs.get(name, {}), sim, path), path, dt=dt)
+
+
+def behavior_section(section, sim, where='behaviors.yaml'):
+    """A behavior's config section with its ``by_sim`` entry for `sim` merged in."""
+    section = dict(section)
+    by_sim = section.pop('by_sim', {}) or {}
+    unknown = set(by_sim) - set(SIMULATORS)
+    if unknown:
+        raise unknown_choice('simulator in by_sim', sorted(unknown)[0], SIMULATORS, where=where)
+    if sim in (None, '') or sim not in by_sim:
+        return section
+    for key, value in by_sim[sim].items():
+        if key == 'controller':
+            section['controller'] = {**section.get('controller', {}), **value}
+        else:
+            section[key] = value
+    return section

@@ -40,7 +40,7 @@ def run(args):
     from rotation_control.sim import make_backend
 
     robot = RobotModel.load()
-    behavior = make_behavior(args.behavior, robot)
+    behavior = make_behavior(args.behavior, robot, sim='mujoco')
     backend = make_backend('mujoco', robot)
     runner = Runner(robot, backend, behavior)
     runner.reset()

@@ -39,7 +39,7 @@ def execute(args, video=None, log=None, plot=None):
 
     np.random.seed(args.seed)
     robot = RobotModel.load(args.robot)
-    behavior = make_behavior(args.behavior, robot, dt=1.0 / args.control_rate)
+    behavior = make_behavior(args.behavior, robot, dt=1.0 / args.control_rate, sim=args.sim)
     backend = make_backend(args.sim, robot, control_dt=1.0 / args.control_rate)
     runner = Runner(robot, backend, behavior, meta={'sim': args.sim, 'seed': args.seed})
     recorder = None

@@ -18,6 +18,8 @@ PARAMETERS = {
     'robot': ('humanoid.yaml', 'robot config, a config/ name or a path'),
     'behavior': ('hold', 'behavior whose contact strategy is supervised'),
     'control_rate': (60.0, 'control rate [Hz] (the QP time step)'),
+    'sim': ('', "simulator the robot is in (mujoco | lcp; '' on a robot): picks the "
+            "behavior's by_sim settings"),
     'touch_height': (0.005, 'behaviors without a QP: touching below this height [m]'),
 }
 
@@ -47,29 +49,18 @@ def behavior_step(node):
     """The BehaviorStep of the node's ``robot``, ``behavior`` and ``control_rate``: shared by the
     supervisor and controller nodes of one process (see behavior_steps.shared_step)."""
     from rotation_control.nodes.behavior_steps import BehaviorStep, shared_step
-    key = (node.p('robot'), node.p('behavior'), node.p('control_rate'))
+    key = (node.p('robot'), node.p('behavior'), node.p('control_rate'), node.p('sim'))
     return shared_step(key, lambda: BehaviorStep(load_behavior(node)[1]))
 
 
 def load_behavior(node):
-    """(robot, behavior) named by the node's ``robot``, ``behavior`` and ``control_rate``."""
-    import inspect
-
-    from rotation_control.behaviors import BEHAVIORS, make_behavior
+    """(robot, behavior) named by the node's ``robot``, ``behavior``, ``control_rate`` and
+    ``sim``."""
+    from rotation_control.behaviors import make_behavior
     from rotation_control.model import RobotModel
     robot = RobotModel.load(node.p('robot'))
-    name = node.p('behavior')
-    behavior = make_behavior(name, robot)
-    rate = node.p('control_rate')
-    if hasattr(behavior, 'controller') and abs(behavior.controller.dt - 1.0 / rate) > 1e-12:
-        # QP behaviors take the control period at construction; rebuild at this rate.
-        from rotation_control.config_files import load_yaml
-        configs, path = load_yaml('behaviors.yaml')
-        module_name, cls_name = BEHAVIORS[name].split(':')
-        import importlib
-        cls = getattr(importlib.import_module(module_name), cls_name)
-        if 'dt' in inspect.signature(cls).parameters:
-            behavior = cls(robot, configs.get(name, {}), path, dt=1.0 / rate)
+    behavior = make_behavior(node.p('behavior'), robot, dt=1.0 / node.p('control_rate'),
+                             sim=node.p('sim') or None)
     return robot, behavior
 
 

@@ -22,6 +22,8 @@ PARAMETERS = {
     'robot': ('humanoid.yaml', 'robot config, a config/ name or a path'),
     'behavior': ('hold', 'behavior to run'),
     'control_rate': (60.0, 'control rate [Hz] (the QP time step)'),
+    'sim': ('', "simulator the robot is in (mujoco | lcp; '' on a robot): picks the "
+            "behavior's by_sim settings"),
 }
 
 
