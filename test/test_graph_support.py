@@ -124,6 +124,7 @@ class Probe:
                      for key, (t, topic, qos) in (publishers or {}).items()}
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
+        self._stop = threading.Event()
         self.thread = threading.Thread(target=self._spin, daemon=True)
         self.thread.start()
 
@@ -134,7 +135,7 @@ class Probe:
         return record
 
     def _spin(self):
-        while self.context.ok():
+        while self.context.ok() and not self._stop.is_set():
             try:
                 self.executor.spin_once(timeout_sec=0.05)
             except Exception:  # context shut down under us
@@ -155,10 +156,13 @@ class Probe:
         self.pubs[key].publish(msg)
 
     def close(self):
-        """Stop spinning and shut the context down."""
-        self.context.try_shutdown()
+        """Stop spinning, then shut the context down. In that order: shutting the context down
+        while the thread waits in the executor once hung rclpy's logging teardown for good."""
+        self._stop.set()
         self.thread.join(timeout=2)
+        self.executor.shutdown(timeout_sec=1.0)
         self.node.destroy_node()
+        self.context.try_shutdown()
 
 
 def _deep(qos):

@@ -86,11 +86,12 @@ class _StageProbe:
                 qos.STATE)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
+        self._stop = threading.Event()
         self.thread = threading.Thread(target=self._spin, daemon=True)
         self.thread.start()
 
     def _spin(self):
-        while self.context.ok():
+        while self.context.ok() and not self._stop.is_set():
             try:
                 self.executor.spin_once(timeout_sec=0.05)
             except Exception:  # the context was shut down
@@ -99,8 +100,11 @@ class _StageProbe:
     def close(self):
         """Stop; return the median time of each stage [ms] over ticks seen on every topic."""
         import numpy as np
-        self.context.try_shutdown()
+        self._stop.set()   # stop spinning first: a shutdown under a waiting executor can hang
         self.thread.join(timeout=2)
+        self.executor.shutdown(timeout_sec=1.0)
+        self.node.destroy_node()
+        self.context.try_shutdown()
         keys = [k for k, _ in self.TOPICS]
         common = set.intersection(*(set(self.times[k]) for k in keys))
         stages = {}
