@@ -257,29 +257,34 @@ def test_launcher_exits_non_zero_when_a_node_dies(tmp_path):
         procs.stop_all()
 
 
-@pytest.mark.parametrize('composed', [False, True], ids=['one_process_per_node', 'composed'])
-def test_forward_roll_completes_through_the_graph(tmp_path, composed):
-    """forward_roll through the graph: one revolution counted from /rotation_indices/excursion.
+@pytest.mark.parametrize('composed, sim, target', [(False, 'mujoco', 1.0), (True, 'mujoco', 1.0),
+                                                    (True, 'lcp', 2.0)],
+                         ids=['one_process_per_node', 'composed', 'composed_lcp'])
+def test_forward_roll_completes_through_the_graph(tmp_path, composed, sim, target):
+    """forward_roll through the graph: revolutions counted from /rotation_indices/excursion
+    within 8 s of simulated time (one in MuJoCo; two in the LCP simulator, which the roll reaches
+    only with the behavior's by_sim settings reaching the supervisor and the controller: with
+    MuJoCo's it stops at 0.9).
 
     Composed, the controller's second pass starts from the supervisor's first (one shared
     BehaviorStep), which the controller logs."""
     domain = next_domain()
     procs = Processes(domain, tmp_path)
-    launcher = launch(procs, 'behavior:=forward_roll', 'command_timeout:=0.5',
+    launcher = launch(procs, 'behavior:=forward_roll', 'command_timeout:=0.5', f'sim:={sim}',
                       f'composed:={str(composed).lower()}')
     probe = Probe(domain, topics())
     try:
         wait_for(lambda: probe.latest('excursion'), STARTUP, what='the excursion topic')
         start = time.monotonic()
         revolutions = 0.0
-        while time.monotonic() - start < 40 and revolutions < 1.0:
+        while time.monotonic() - start < 40 and revolutions < target:
             phi = probe.latest('excursion').vector.y
             revolutions = phi / (2 * math.pi)
             if stamp_of(probe.latest('excursion')) > 8 * 10 ** 9:
                 break
             time.sleep(0.2)
-        print(f'forward_roll: {revolutions:.2f} revolutions through the graph')
-        assert revolutions >= 1.0
+        print(f'forward_roll: {revolutions:.2f} revolutions through the graph ({sim})')
+        assert revolutions >= target
         shared = "starts from the contact_supervisor's pass 1" in log_text(launcher)
         assert shared == composed
     finally:
