@@ -97,6 +97,32 @@ def test_rows_vanish_on_a_mirror_symmetric_state_and_feed_back_an_asymmetric_one
     np.testing.assert_allclose(term.b, expected, atol=1e-15)
 
 
+def test_compiled_rows_match_the_numpy_pair_differences(robot):
+    """On an arbitrary (asymmetric) state the compiled rows are I_p (-kp d - kd d_dot) with d
+    and d_dot from pair_differences, and A holds +I_p, -s I_p on each pair's columns."""
+    rng = np.random.default_rng(9)
+    q = robot.standing_configuration()
+    q[7:] = rng.uniform(robot.lower, robot.upper)
+    v = rng.normal(size=robot.nv)
+
+    class Ctx:
+        pass
+    ctx = Ctx()
+    ctx.robot, ctx.q, ctx.v = robot, q, v
+    ctx.joint_inertia = rng.uniform(0.01, 0.1, size=robot.na)
+    objective = SymmetryObjective(kp=70.0, kd=15.0, weight=1.0)
+    A, b = objective.rows(ctx)
+    pairs = mirror_pairs(robot)
+    il, ir, s = pairs
+    d, d_dot = pair_differences(q, v, pairs)
+    scale = 0.5 * (ctx.joint_inertia[il] + ctx.joint_inertia[ir])
+    np.testing.assert_allclose(b, scale * (-70.0 * d - 15.0 * d_dot), rtol=1e-14, atol=1e-15)
+    expected = np.zeros((il.size, robot.nv))
+    expected[np.arange(il.size), 6 + il] = scale
+    expected[np.arange(il.size), 6 + ir] = -s * scale
+    np.testing.assert_array_equal(A, expected)
+
+
 def test_weight_zero_leaves_the_objective_out(robot):
     """The default (config/wbc.yaml) keeps the paper's objectives only; a positive weight adds
     the objective, whose rows on the accelerations the compiled assembly takes as well."""

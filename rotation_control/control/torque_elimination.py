@@ -10,9 +10,10 @@ rows of Eq. 2 as its only equalities, and the effort limits as general inequalit
 the same problem: its optimum y* gives the full one as x* = (T y* + t0, y*).
 ProxQP solves it in about two thirds of the time (``rotation-control bench wbc`` reports both).
 
-The controller builds it directly from the objective terms (:func:`build_torque_free_problem`),
-without forming the full QP first; :func:`eliminate_torques` does the same from a full QP's
-matrices, and the tests check that both give the same problem.
+:func:`build_torque_free_problem` builds it from the objectives' terms without forming the full
+QP first, and :func:`eliminate_torques` from a full QP's matrices; the controller's compiled fast
+path (control/torque_free_assembly.py) falls back to the first, and the tests check that all
+three give the same problem.
 
 With H, g split into the torques t (the leading block of x, see qp_variables) and the rest y:
 

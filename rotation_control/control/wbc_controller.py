@@ -144,10 +144,9 @@ class WholeBodyController:
         centroidal = centroidal_state(robot, q, v)
         ctx = self.context(q, v, centroidal, np.eye(3), Targets())
         self.build(ctx)
+        # (the supervisor's test loads geometry_wrenches, which the output uses as well)
         self.supervisor.select(ctx.points, ctx.points.world_forces(np.zeros(3 * ctx.points.count)),
                                centroidal.com)
-        geometry_wrenches(ctx.points.geometry, ctx.points.positions, ctx.points.positions,
-                          centroidal.com, len(robot.contacts))
 
     def context(self, q, v, centroidal, excursion_rotation, targets):
         """Dynamics terms of one tick and the pass-1 contact points."""

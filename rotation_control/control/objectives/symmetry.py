@@ -75,7 +75,9 @@ def _world_axis(model, data, joint_name):
 
 
 def pair_differences(q, v, pairs):
-    """(d, d_dot) of each pair: theta_l - s theta_r and its rate, from the full q and v."""
+    """(d, d_dot) of each pair: theta_l - s theta_r and its rate, from the full q and v (the
+    plain-numpy statement of what the compiled rows below compute; the tests check one with the
+    other)."""
     il, ir, s = pairs
     return q[7 + il] - s * q[7 + ir], v[6 + il] - s * v[6 + ir]
 
