@@ -35,3 +35,14 @@ eliminate_torques: true       # solve the QP over (gamma, a, lambda), tau substi
                               #   joint rows (same optimum, about half the solve time); false: the
                               #   full x = (tau, gamma, a, lambda)
 fallback_damping: 0.5         # N·m·s/rad: the safe command when the QP fails
+servo_gains:                  # position loop of servos that close their own loop (not in the
+  kp: 30.0                    #   paper; control/servo_targets.py): stiffness [N·m/rad] and
+  kd: 0.5                     #   damping [N·m·s/rad] of every joint, published with the
+  joints:                     #   torque-consistent targets; here the XM540-W270 joints
+    l_hip_pitch: {kp: 60.0, kd: 0.8}
+    r_hip_pitch: {kp: 60.0, kd: 0.8}
+    l_knee: {kp: 60.0, kd: 0.8}
+    r_knee: {kp: 60.0, kd: 0.8}
+    l_ankle_pitch: {kp: 60.0, kd: 0.8}
+    r_ankle_pitch: {kp: 60.0, kd: 0.8}
+    waist_pitch: {kp: 60.0, kd: 0.8}

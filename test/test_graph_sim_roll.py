@@ -45,6 +45,7 @@ def topics():
         'commands': (JointState, '/joint_commands', qos.STATE),
         'diag': (DiagnosticArray, '/diagnostics', qos.DIAGNOSTICS),
         'description': (String, '/robot_description', qos.LATCHED),
+        'gains': (JointState, '/joint_command_gains', qos.LATCHED),
     }
 
 
@@ -131,6 +132,23 @@ def test_joint_commands_carry_position_and_velocity_targets(graph):
         assert len(msg.effort) == len(msg.position) == len(msg.velocity) == robot.na
         np.testing.assert_allclose(msg.position, robot.pose('crouch'), atol=1e-12)
         np.testing.assert_array_equal(msg.velocity, 0.0)
+
+
+def test_joint_command_gains_are_latched_with_the_configured_gains(graph):
+    """/joint_command_gains (latched, so a probe that joins late gets it): every joint named,
+    position = kp [N m/rad] and velocity = kd [N m s/rad] of config/wbc.yaml's servo_gains."""
+    from rotation_control.control.servo_targets import ServoGains
+    from rotation_control.control.wbc_controller import load_config
+    from rotation_control.model import RobotModel
+    _, _, probe = graph
+    robot = RobotModel.load()
+    wait_for(lambda: probe.get('gains'), 30, what='/joint_command_gains')
+    gains = ServoGains.from_config(robot, load_config()['servo_gains'])
+    for _, msg in probe.get('gains'):    # one per controller start
+        assert list(msg.name) == list(robot.joint_names) and not msg.effort
+        np.testing.assert_array_equal(msg.position, gains.kp)
+        np.testing.assert_array_equal(msg.velocity, gains.kd)
+    assert min(gains.kp) > 0 and min(gains.kd) > 0
 
 
 def assert_odom_matches_the_runner(odom):

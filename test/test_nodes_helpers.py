@@ -9,7 +9,8 @@ import pytest
 from sensor_msgs.msg import JointState
 
 from rotation_control.nodes import conversions as cv
-from rotation_control.nodes.commands import CommandRejected, check_tick, parse_command, safe_torque
+from rotation_control.nodes.commands import (CommandRejected, check_tick, parse_command,
+                                             parse_gains, safe_torque)
 from rotation_control.nodes.stamp_sync import StampSync
 
 NAMES = ('a', 'b', 'c')
@@ -20,6 +21,27 @@ def msg(names=NAMES, effort=(1.0, 2.0, 3.0), position=(), velocity=()):
     m.name, m.effort = list(names), list(effort)
     m.position, m.velocity = list(position), list(velocity)
     return m
+
+
+def test_gains_in_another_order_are_reordered():
+    """/joint_command_gains: position = kp, velocity = kd, put in the robot's order."""
+    kp, kd = parse_gains(msg(('c', 'a', 'b'), (), (3.0, 1.0, 2.0), (0.3, 0.1, 0.2)), NAMES)
+    np.testing.assert_array_equal(kp, [1.0, 2.0, 3.0])
+    np.testing.assert_array_equal(kd, [0.1, 0.2, 0.3])
+
+
+@pytest.mark.parametrize('bad, reason', [
+    (msg(effort=(), position=(1.0, 2.0, 3.0), velocity=(0.1, math.nan, 0.1)), 'not_finite'),
+    (msg(effort=(), position=(1.0, -2.0, 3.0), velocity=(0.1, 0.1, 0.1)), 'negative'),
+    (msg(effort=(), position=(1.0, 2.0, 3.0), velocity=()), 'field_length'),
+    (msg(('a', 'b'), (), (1.0, 2.0), (0.1, 0.1)), 'wrong_count'),
+    (msg(('a', 'b', 'x'), (), (1.0, 2.0, 3.0), (0.1, 0.1, 0.1)), 'unknown_names'),
+])
+def test_bad_gains_are_rejected_with_a_reason(bad, reason):
+    """Gains with a NaN, a negative value, a missing field or wrong names are refused."""
+    with pytest.raises(CommandRejected) as err:
+        parse_gains(bad, NAMES)
+    assert err.value.reason == reason
 
 
 def test_command_in_another_order_is_reordered():

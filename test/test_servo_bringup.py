@@ -130,14 +130,17 @@ def _read_lines(path):
     return out
 
 
-def _servo_config(tmp):
-    """config/servos.yaml with a reply timeout for an emulator sharing 2 loaded cores with the
-    graph (the servos' 4 ms is for a USB adapter; the physics tests of the driver use 50 ms)."""
+def _servo_config(tmp, mode):
+    """config/servos.yaml with every joint in operating `mode` and a reply timeout for an
+    emulator sharing 2 loaded cores with the graph (the servos' 4 ms is for a USB adapter; the
+    physics tests of the driver use 50 ms)."""
     import yaml
 
     from rotation_control.config_files import load_yaml
     config, _ = load_yaml('servos.yaml')
     config['driver']['timeout'] = REPLY_TIMEOUT
+    for joint in config['joints'].values():
+        joint['operating_mode'] = mode
     path = tmp / 'servos.yaml'
     path.write_text(yaml.safe_dump(config))
     return path
@@ -154,13 +157,16 @@ def _topics():
             'odom': (Odometry, '/odom', qos.STATE)}
 
 
-@pytest.fixture(scope='module')
-def bringup(tmp_path_factory):
-    """Run the whole bring-up once: emulator, graph, HOLD s of standing, SIGINT. Returns what
-    the tests assert on."""
-    tmp = tmp_path_factory.mktemp('servo_bringup')
+@pytest.fixture(scope='module', params=['current', 'current_based_position'])
+def bringup(request, tmp_path_factory):
+    """Run the whole bring-up once per operating mode of the servos: emulator, graph, HOLD s of
+    standing, SIGINT. Returns what the tests assert on. In current mode the servos apply the
+    controller's torques; in current-based position mode their own loop (emulated at every
+    MuJoCo substep) follows the controller's torque-consistent targets with its gains."""
+    mode = request.param
+    tmp = tmp_path_factory.mktemp(f'servo_bringup_{mode}')
     link, sim_stats, hw_stats = tmp / 'ttyDXL', tmp / 'emulator.jsonl', tmp / 'hardware.json'
-    servos = _servo_config(tmp)
+    servos = _servo_config(tmp, mode)
     domain = next_domain()
     procs = Processes(domain, tmp)
     probe = None
@@ -211,7 +217,7 @@ def bringup(tmp_path_factory):
         sim = _read_lines(sim_stats)
         yield {'sim': sim, 'hardware': json.loads(hw_stats.read_text()),
                'probe': probe, 'diag': diag_before, 'odom': odom, 'launcher_code': launcher_code,
-               'launcher_log': launcher_log, 'emulator_code': emulator_code,
+               'launcher_log': launcher_log, 'emulator_code': emulator_code, 'mode': mode,
                'emulator_log': log_text(emulator), 'seconds': up}
     finally:
         if probe is not None:
@@ -313,6 +319,20 @@ def test_loop_rate_fallbacks_and_diagnostics_ok(bringup):
           f"driver {driver['state']}, counters {driver['counters']}")
     assert diag.status[0].level == DiagnosticStatus.OK, diag.status[0].message
     assert values['command_source'] == 'controller' and driver['state'] == 'active'
+
+
+def test_position_loops_got_the_controllers_gains(bringup):
+    """Current-based position mode: the hardware node took the controller's latched gains once
+    and the driver wrote them to the servos' gain registers once; in current mode the driver
+    writes none (the gains are still received, and unused)."""
+    hw = bringup['hardware']
+    driver = json.loads(diagnostics_values(bringup['diag'])['driver'])
+    assert hw.get('gains_received') == 1
+    assert not any(k.startswith('rejected_gains') for k in hw)
+    writes = driver['counters'].get('gain_writes', 0)
+    print(f"{bringup['mode']}: gains received {hw['gains_received']}, gain register writes "
+          f"{writes}")
+    assert writes == (1 if bringup['mode'] == 'current_based_position' else 0)
 
 
 def test_sigint_shuts_everything_down_with_torque_off(bringup, robot):

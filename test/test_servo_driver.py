@@ -170,15 +170,73 @@ def test_tick_reads_joints_and_writes_currents(emu, driver):
 
 
 def test_current_based_position_command(emu):
-    """In current-based position mode the goal angle and |tau| (as current limit) are written."""
+    """In current-based position mode the goal angle is written, with the current of the stall
+    torque as the loop's limit (the loop makes the torque); without gains, none are written."""
     d = ServoDriver(bus_config(emu.path, mode=OperatingMode.CURRENT_BASED_POSITION))
     d.configure()
     d.activate()
+    start = len(emu.call('bus', 'received'))
     q = np.full(N, 0.1)
     assert d.tick(Command(np.full(N, -2.0), q)).written
     joint = BASE.joints[7]                                  # r_shoulder_roll, direction -1
     assert servo(emu, joint.id, 'goal_position') == units.rad_to_ticks(0.1, -1)
-    assert servo(emu, joint.id, 'goal_current') == units.amps_to_current(2.0 / 1.7826, joint.model)
+    assert servo(emu, joint.id, 'goal_current') == units.amps_to_current(2.3, joint.model)
+    assert servo(emu, joint.id, 'position_p_gain') == 800         # the servo's default, kept
+    assert [p.instruction for p in sent_since(emu, start)] == [I.FAST_SYNC_READ, I.SYNC_WRITE]
+    d.shutdown()
+
+
+def test_position_loop_gains_are_written_once_and_lead_the_goal(emu):
+    """Stiffness and damping become Position P and D Gain (I = 0) in one Sync Write, repeated
+    only when they change; the goal angle is q + kd v / kp, since the servo's loop has no rate
+    input; the emulated loop then makes kp (q_goal - q) - kd dq/dt."""
+    d = ServoDriver(bus_config(emu.path, mode=OperatingMode.CURRENT_BASED_POSITION))
+    d.configure()
+    d.activate()
+    kp, kd = np.full(N, 40.0), np.full(N, 0.4)
+    kp[0] = 10.0
+    q, v = np.full(N, 0.1), np.full(N, 0.5)
+    start = len(emu.call('bus', 'received'))
+    for _ in range(3):
+        assert d.tick(Command(np.zeros(N), q, v, kp, kd)).written
+    gain_writes = [p for p in sent_since(emu, start, I.SYNC_WRITE)
+                   if int.from_bytes(p.params[:2], 'little') == 80]
+    assert len(gain_writes) == 1 and d.status()['counters']['gain_writes'] == 1
+    joint = BASE.joints[12]                                 # l_knee, XM540-W270
+    assert joint.name == 'l_knee'
+    p_gain = servo(emu, joint.id, 'position_p_gain')
+    d_gain = servo(emu, joint.id, 'position_d_gain')
+    assert servo(emu, joint.id, 'position_i_gain') == 0
+    assert units.p_gain_to_stiffness(p_gain, joint.model) == pytest.approx(40.0, rel=0.01)
+    assert units.d_gain_to_damping(d_gain, joint.model) == pytest.approx(0.4, rel=0.01)
+    assert servo(emu, joint.id, 'goal_position') == units.rad_to_ticks(0.1 + 0.4 * 0.5 / 40.0)
+    assert servo(emu, BASE.joints[0].id, 'goal_position') == units.rad_to_ticks(
+        0.1 + 0.4 * 0.5 / 10.0)
+    kp[3] = 41.0
+    assert d.tick(Command(np.zeros(N), q, v, kp, kd)).written
+    assert d.status()['counters']['gain_writes'] == 2
+    d.shutdown()
+
+
+@pytest.mark.parametrize('change, reason', [
+    ({'kp': np.full(N, -1.0)}, 'beyond_limits'),
+    ({'kd': np.full(N, 1e3)}, 'beyond_limits'),             # D Gain register holds 16383
+    ({'kp': np.full(N, np.nan)}, 'not_finite'),
+    ({'kd': None}, 'wrong_size'),                           # one gain without the other
+    ({'v': np.zeros(N - 1)}, 'wrong_size'),
+])
+def test_bad_gains_never_reach_the_bus(emu, change, reason):
+    """Negative, non-finite or unrepresentable gains, or half a pair, refuse the command."""
+    d = ServoDriver(bus_config(emu.path, mode=OperatingMode.CURRENT_BASED_POSITION))
+    d.configure()
+    d.activate()
+    good = dict(tau=np.zeros(N), q=np.zeros(N), v=np.zeros(N), kp=np.full(N, 30.0),
+                kd=np.full(N, 0.3))
+    start = len(emu.call('bus', 'received'))
+    result = d.tick(Command(**dict(good, **change)))
+    assert (result.written, result.reason) == (False, reason)
+    assert sent_since(emu, start, I.SYNC_WRITE) == []
+    assert d.tick(Command(**good)).written
     d.shutdown()
 
 

@@ -102,3 +102,45 @@ def test_bus_config_overrides_port_and_baud():
     config = load_bus_config(port='/tmp/ttyDXL', baudrate=2_000_000)
     assert (config.port, config.baudrate) == ('/tmp/ttyDXL', 2_000_000)
     assert config.driver.timeout == pytest.approx(0.004)
+
+
+@pytest.mark.parametrize('model', [XM430, XM540], ids=lambda m: m.name)
+def test_gain_registers_round_trip_stiffness_and_damping(model):
+    """kp [N·m/rad] and kd [N·m·s/rad] to Position P/D Gain and back, within one count; the
+    default P Gain of 800 is about 20-26 N·m/rad."""
+    for kp in (1.0, 25.0, 120.0):
+        gain = units.stiffness_to_p_gain(kp, model)
+        step = units.p_gain_to_stiffness(1, model)
+        assert abs(units.p_gain_to_stiffness(gain, model) - kp) <= step / 2 + 1e-12
+    for kd in (0.01, 0.3, 2.0):
+        gain = units.damping_to_d_gain(kd, model)
+        step = units.d_gain_to_damping(1, model)
+        assert abs(units.d_gain_to_damping(gain, model) - kd) <= step / 2 + 1e-12
+    assert 19 < units.p_gain_to_stiffness(800, model) < 27
+
+
+def test_emulated_position_loop_is_kp_error_minus_kd_rate():
+    """The emulator's current-based position loop, registers set from (kp, kd), gives
+    kp (q_goal - q) - kd v in joint units, mirrored joints included, clipped to Goal Current."""
+    from rotation_control.servo.emulator import ServoBus
+    bus = ServoBus.from_config(load_bus_config())
+    kp, kd, q_goal = 35.0, 0.25, 0.3
+    for servo_id, joint in bus.joints.items():
+        s = bus.servos[servo_id]
+        s.set('operating_mode', 5)
+        s.set('torque_enable', 1)
+        s.set('position_p_gain', units.stiffness_to_p_gain(kp, joint.model))
+        s.set('position_d_gain', units.damping_to_d_gain(kd, joint.model))
+        s.set('goal_position', units.rad_to_ticks(q_goal, joint.direction, joint.offset))
+        s.set('goal_current', joint.model.current_limit)
+    state = {j.name: (0.28, 0.4) for j in bus.joints.values()}
+    torques = bus.joint_torques(state)
+    for joint in bus.joints.values():
+        expected = kp * (q_goal - 0.28) - kd * 0.4
+        resolution = units.current_to_torque(1, joint.model) + kp * units.RAD_PER_TICK
+        assert torques[joint.name] == pytest.approx(expected, abs=resolution), joint.name
+    s = bus.servos[next(iter(bus.joints))]
+    s.set('goal_current', 10)                                  # the mode's current limit
+    joint = bus.joints[s.id]
+    assert abs(bus.joint_torques(state)[joint.name]) == pytest.approx(
+        units.current_to_torque(10, joint.model))

@@ -100,16 +100,58 @@ def test_eliminating_torques_needs_the_joint_rows_of_eq_2(roll_qps):
         eliminate_torques(replace(problem, A=A))
 
 
-def test_position_and_velocity_targets_are_the_planned_step(robot, roll_qps):
-    """The servo targets of each tick: v + h a and q + h (v + h a) from the QP's accelerations,
-    within the joint limits; a failed tick holds the present angles at rest."""
+def test_servo_targets_make_the_loop_average_the_qp_torques(robot, roll_qps):
+    """On each tick of the roll, a servo loop kp (q* - q(s)) + kd (v* - v(s)) run along the
+    planned motion q(s) = q + v s + a s^2/2 averages, over the step, to the QP's torque
+    (Simpson's rule on 8 intervals, exact for this quadratic), wherever the target is inside
+    the joint limits; the targets never leave them; a failed tick holds the present angles at
+    rest."""
+    gains = WholeBodyController(robot).servo_gains
+    assert np.all(gains.kp > 0) and np.all(gains.kd > 0)
+    inside = 0
     for problem, solution, out in roll_qps:
         ctx = problem.context
+        h, q, v = ctx.dt, ctx.q[7:], ctx.v[6:]
         a = solution.x[ctx.vars.a][6:]
-        np.testing.assert_allclose(out.velocity, ctx.v[6:] + ctx.dt * a, atol=1e-9)
-        expected = np.clip(ctx.q[7:] + ctx.dt * out.velocity, robot.lower, robot.upper)
-        np.testing.assert_allclose(out.position, expected, atol=1e-12)
+        s = np.linspace(0.0, h, 9)[:, None]
+        loop = gains.kp * (out.position - (q + v * s + 0.5 * a * s ** 2)) + gains.kd * (
+            out.velocity - (v + a * s))
+        mean = h / 24 * (loop[0] + 4 * loop[1:-1:2].sum(0) + 2 * loop[2:-1:2].sum(0) + loop[-1])
+        free = (out.position > robot.lower) & (out.position < robot.upper)
+        np.testing.assert_allclose(mean[free] / h, out.tau[free], atol=1e-9)
+        inside += free.sum()
         assert np.all(out.position >= robot.lower) and np.all(out.position <= robot.upper)
+    assert inside > 0.95 * robot.na * len(roll_qps)
+
+
+def test_servo_targets_without_stiffness_are_the_planned_angles(robot):
+    """A joint with kp = 0 gets the angle the plan reaches after the step, q + h v + h^2 a / 2;
+    a target past a limit is clipped and counted."""
+    from rotation_control.control.servo_targets import ServoGains, torque_consistent_targets
+    gains = ServoGains(kp=np.array([0.0, 20.0, 20.0]), kd=np.array([0.0, 0.5, 0.5]))
+    q, v, a, tau = np.zeros(3), np.array([1.0, 0.0, 0.0]), np.array([2.0, 0.0, 0.0]), \
+        np.array([5.0, 2.0, 40.0])
+    position, velocity, clipped = torque_consistent_targets(q, v, a, tau, 0.1, gains,
+                                                            np.full(3, -1.0), np.full(3, 1.0))
+    np.testing.assert_allclose(position, [0.1 + 0.01, 0.1, 1.0])
+    np.testing.assert_allclose(velocity, [1.1, 0.0, 0.0])
+    assert clipped == 1
+
+
+def test_servo_gains_config_errors_name_the_cause(robot):
+    """Unknown joints and negative or non-finite gains are refused with the valid choices."""
+    from rotation_control.control.servo_targets import ServoGains
+    from rotation_control.errors import ConfigError
+    with pytest.raises(ConfigError, match='l_knee'):
+        ServoGains.from_config(robot, {'kp': 1.0, 'joints': {'l_kneee': {'kp': 2.0}}})
+    with pytest.raises(ConfigError, match='non-negative'):
+        ServoGains.from_config(robot, {'kp': -1.0})
+    with pytest.raises(ConfigError, match='finite'):
+        ServoGains.from_config(robot, {'kd': float('nan')})
+
+
+def test_a_failed_tick_holds_the_present_angles_at_rest(robot):
+    """A failed tick's targets: the present angles within the limits, at rest."""
     controller = WholeBodyController(robot, solver=ProxQpSolver(max_iter=0, warm_max_iter=0))
     q = robot.standing_configuration('stand')
     q[7] = robot.upper[0] + 0.3   # past a limit: held at the limit, never commanded beyond it

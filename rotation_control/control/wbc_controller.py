@@ -32,6 +32,7 @@ from rotation_control.control.objectives.zero_work import (ForceRegularizationOb
                                                            ZeroWorkObjective)
 from rotation_control.control.qp_solver import ProxQpSolver
 from rotation_control.control.qp_variables import QpVariables
+from rotation_control.control.servo_targets import ServoGains, torque_consistent_targets
 from rotation_control.control.targets import Targets
 from rotation_control.control.torque_elimination import TorqueFreeProblem, eliminate_torques
 from rotation_control.control.torque_free_assembly import TorqueFreeAssembler
@@ -65,10 +66,11 @@ class ControllerOutput:
         solutions: the QpSolution of each pass.
         qp: the pass-2 (or failing) QP as the solver got it (a TorqueFreeProblem by default).
         message: why the fallback was taken.
-        position: joint angles the QP expects after the step, q + h (v + h a), within the joint
-            limits [rad], shape (na,): the target of servos that close their own position loop
-            (the present angles on a fallback: hold).
-        velocity: joint rates after the step, v + h a [rad/s], shape (na,) (zero on a fallback).
+        position: target angles [rad], shape (na,), of servos that close their own position
+            loop with the controller's ``servo_gains``: torque-consistent targets
+            (control/servo_targets.py), within the joint limits; on a fallback the present
+            angles (hold: with velocity 0 the loop makes -kd v, joint damping).
+        velocity: their target rates [rad/s], shape (na,) (zero on a fallback).
     """
 
     tau: np.ndarray
@@ -122,6 +124,8 @@ class WholeBodyController:
         self._limit_margin = float(cfg['joint_limits']['margin'])
         self._limit_horizon = cfg['joint_limits'].get('horizon')
         self.eliminate_torques = bool(cfg.get('eliminate_torques', True))
+        self.servo_gains = ServoGains.from_config(robot, cfg.get('servo_gains'))
+        self.clipped_targets = 0   # torque-consistent targets cut back by a joint limit
         self.assembler = TorqueFreeAssembler(self.objectives)
         self.failures = 0
         self.timing = None   # a dict to fill with time per stage [s] (rotation-control bench wbc)
@@ -269,12 +273,13 @@ class WholeBodyController:
         geometry_forces = geometry_wrenches(points.geometry, points.positions,
                                             points.world_forces(second.x[ctx2.vars.lam]),
                                             ctx.centroidal.com, len(self.robot.contacts))[0][:, :3]
-        # the step the QP planned (semi-implicit Euler, as its zero-work and limit rows assume)
-        velocity = ctx.v[6:] + self.dt * second.x[ctx2.vars.joint_a]
-        position = np.minimum(np.maximum(ctx.q[7:] + self.dt * velocity, self.robot.lower),
-                              self.robot.upper)
+        tau = np.minimum(np.maximum(tau, -self.robot.effort_limit), self.robot.effort_limit)
+        position, velocity, clipped = torque_consistent_targets(
+            ctx.q[7:], ctx.v[6:], second.x[ctx2.vars.joint_a], tau, self.dt, self.servo_gains,
+            self.robot.lower, self.robot.upper)
+        self.clipped_targets += clipped
         out = ControllerOutput(
-            tau=np.minimum(np.maximum(tau, -self.robot.effort_limit), self.robot.effort_limit),
+            tau=tau,
             ok=True, active=list(active), contact_forces=geometry_forces,
             gamma=float(second.x[ctx2.vars.gamma]), solutions=solutions, qp=problem,
             position=position, velocity=velocity)

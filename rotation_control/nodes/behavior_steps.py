@@ -42,6 +42,7 @@ class BehaviorStep:
         self.last_ok = True
         self.reused_first_pass = 0   # second passes that started from this tick's first pass
         self.targets = None          # (position, velocity) of the last command
+        self.gains = self.qp.servo_gains if self.qp is not None else _default_gains(self.robot)
         self._heights = None
         self._first = None           # (inputs, ctx, problem, solution) of the last pass 1
 
@@ -63,8 +64,9 @@ class BehaviorStep:
         """Joint torques [N m], shape (na,), using only the contacts named in `active`.
 
         ``self.targets`` is then (position [rad], velocity [rad/s]) for servos that close their
-        own loop: the QP's joint state after the step, or, for behaviors without a QP, their
-        reference pose (else the present angles) at rest.
+        own loop with ``self.gains`` (a ServoGains): the QP's torque-consistent targets
+        (control/servo_targets.py), or, for behaviors without a QP, their reference pose (else
+        the present angles) at rest.
         """
         if self.qp is None:
             reference = getattr(self.behavior, 'reference', None)
@@ -97,6 +99,13 @@ class BehaviorStep:
             self._heights = _CornerHeights([c for c in self.robot.contacts if not c.is_head])
         z = self._heights.lowest(self.robot.data.oMi)
         return [self._heights.names[k] for k in np.flatnonzero(z < touch_height)]
+
+
+def _default_gains(robot):
+    """The servo gains of config/wbc.yaml, for behaviors without a QP."""
+    from rotation_control.control.servo_targets import ServoGains
+    from rotation_control.control.wbc_controller import load_config
+    return ServoGains.from_config(robot, load_config().get('servo_gains'))
 
 
 def _inputs(state, excursion):

@@ -5,6 +5,10 @@ name. ``position`` [rad] and ``velocity`` [rad/s] targets are optional (empty, o
 for servos that close their own loop. Its ``header.stamp`` is the stamp of the state it was
 computed from: the hardware applies it only to that tick. Anything else is rejected with one of
 :data:`REASONS` and counted; a rejected command is never applied.
+
+The gains of those targets come on ``/joint_command_gains`` (also a JointState, every joint
+named once): ``position`` = stiffness kp [N m/rad], ``velocity`` = damping kd [N m s/rad], both
+required, finite and non-negative (:func:`parse_gains`).
 """
 from dataclasses import dataclass
 
@@ -13,7 +17,7 @@ import numpy as np
 from rotation_control.errors import ControlError
 
 REASONS = ('wrong_count', 'unknown_names', 'duplicate_names', 'field_length', 'not_finite',
-           'late', 'future')
+           'negative', 'late', 'future')
 
 
 class CommandRejected(ControlError):
@@ -41,6 +45,41 @@ class JointCommand:
     velocity: np.ndarray = None
 
 
+def _order(names, joint_names):
+    """Index array putting a message's `names` in the robot's order (None if already so)."""
+    n = len(joint_names)
+    if len(names) != n:
+        raise CommandRejected('wrong_count',
+                              f'message names {len(names)} joints, the robot has {n}')
+    unknown = sorted(set(names) - set(joint_names))
+    if unknown:
+        raise CommandRejected('unknown_names',
+                              f"message names unknown joints: {', '.join(unknown)}")
+    if len(set(names)) != n:
+        raise CommandRejected('duplicate_names', 'message names a joint more than once')
+    return None if tuple(names) == tuple(joint_names) else np.array(
+        [names.index(j) for j in joint_names])
+
+
+def parse_gains(msg, joint_names):
+    """(kp [N m/rad], kd [N m s/rad]) in the robot's order from a ``/joint_command_gains``
+    JointState; raises CommandRejected on a wrong or repeated name, a missing, non-finite or
+    negative gain."""
+    order = _order(list(msg.name), joint_names)
+    out = []
+    for field, what in (('position', 'kp'), ('velocity', 'kd')):
+        values = np.asarray(getattr(msg, field), dtype=float)
+        if values.size != len(joint_names):
+            raise CommandRejected('field_length', f'gains {field} ({what}) has {values.size} '
+                                  f'values for {len(joint_names)} names')
+        if not np.all(np.isfinite(values)):
+            raise CommandRejected('not_finite', f'gains {field} ({what}) contains NaN or inf')
+        if np.any(values < 0):
+            raise CommandRejected('negative', f'gains {field} ({what}) has a negative value')
+        out.append(values if order is None else values[order])
+    return tuple(out)
+
+
 def parse_command(msg, joint_names, stamp_ns):
     """Validate a JointState command against the robot's `joint_names`; return a JointCommand.
 
@@ -50,15 +89,7 @@ def parse_command(msg, joint_names, stamp_ns):
     """
     names = list(msg.name)
     n = len(joint_names)
-    if len(names) != n:
-        raise CommandRejected('wrong_count',
-                              f'command names {len(names)} joints, the robot has {n}')
-    unknown = sorted(set(names) - set(joint_names))
-    if unknown:
-        raise CommandRejected('unknown_names',
-                              f"command names unknown joints: {', '.join(unknown)}")
-    if len(set(names)) != n:
-        raise CommandRejected('duplicate_names', 'command names a joint more than once')
+    order = _order(names, joint_names)
     fields = {}
     for field in ('effort', 'position', 'velocity'):
         values = np.asarray(getattr(msg, field), dtype=float)
@@ -69,8 +100,6 @@ def parse_command(msg, joint_names, stamp_ns):
         if not np.all(np.isfinite(values)):
             raise CommandRejected('not_finite', f'command {field} contains NaN or inf')
         fields[field] = values if values.size else None
-    order = None if tuple(names) == tuple(joint_names) else np.array(
-        [names.index(j) for j in joint_names])
 
     def ordered(a):
         return a if a is None or order is None else a[order]

@@ -15,6 +15,12 @@ the servos keep what torque-on left them (goal current 0, or goal position = pre
 so the first command written is the controller's for the present pose, from a pipeline that has
 shown it keeps up. Malformed commands are rejected and counted
 (see :mod:`rotation_control.nodes.commands`), never applied.
+
+Servos in current-based position mode get the command's position and velocity targets with the
+gains last received on ``/joint_command_gains`` (latched; the driver writes them to the servos'
+gain registers when they change), and as the safe command the present angles at rest: the
+loop then makes -kd v, joint damping. The simulators' actuators are torque sources: they apply
+the torques and ignore targets and gains.
 """
 import collections
 import json
@@ -31,7 +37,8 @@ from std_msgs.msg import String
 from rotation_control.errors import RotationControlError
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
-from rotation_control.nodes.commands import CommandRejected, check_tick, parse_command, safe_torque
+from rotation_control.nodes.commands import (CommandRejected, check_tick, parse_command,
+                                             parse_gains, safe_torque)
 from rotation_control.nodes.runtime import Parameters, diagnostic_array
 
 BACKENDS = ('mujoco', 'lcp', 'dynamixel')
@@ -79,6 +86,7 @@ class HardwareInterface(LifecycleNode):
         self.latency = collections.deque(maxlen=100000)
         self.step_walls = collections.deque(maxlen=100000)  # lockstep: wall time of each step [s]
         self.source = 'none'
+        self.gains = None     # (kp [N m/rad], kd [N m s/rad]) from /joint_command_gains
         self._lock = threading.Lock()
         self._thread = None
         self._timeout_timer = self._diag_timer = None
@@ -151,6 +159,8 @@ class HardwareInterface(LifecycleNode):
         self.create_subscription(JointState, '/joint_commands', self._on_command, qos.STATE,
                                  callback_group=self.group,
                                  event_callbacks=qos.quiet_subscription())
+        self.create_subscription(JointState, '/joint_command_gains', self._on_gains, qos.LATCHED,
+                                 callback_group=self.group)
 
     def on_activate(self, state):
         """Servo bus: torque on from the present positions. Then start ticking."""
@@ -250,6 +260,21 @@ class HardwareInterface(LifecycleNode):
         else:
             with self._lock:
                 self._latest = cmd
+
+    def _on_gains(self, msg):
+        try:
+            gains = parse_gains(msg, self.robot.joint_names)
+        except CommandRejected as exc:
+            self.counts[f'rejected_gains_{exc.reason}'] += 1
+            self.get_logger().warning(f'rejected gains ({exc.reason}): {exc}; keeping '
+                                      f"{'the last ones' if self.gains else 'none'}")
+            return
+        self.counts['gains_received'] += 1
+        with self._lock:
+            self.gains = gains
+        self.get_logger().info(f'position-loop gains received: kp {min(gains[0]):g}..'
+                               f'{max(gains[0]):g} N m/rad, kd {min(gains[1]):g}..'
+                               f'{max(gains[1]):g} N m s/rad')
 
     def _on_timeout(self):
         if not self.seen_command:
@@ -361,15 +386,20 @@ class HardwareInterface(LifecycleNode):
         age = None if cmd is None or tick_ns is None else round(
             (tick_ns - cmd.stamp_ns) * 1e-9 / period)
         if age is not None and 0 <= age < self.p('stale_ticks'):
-            tau, position, source = cmd.tau, cmd.position, 'controller'
-        else:
-            tau = None if self.reading is None else self._safe()
-            position, source = None, 'safe'
+            tau, position, velocity, source = cmd.tau, cmd.position, cmd.velocity, 'controller'
+        else:   # the safe command: damping torques; for position loops, here at rest
+            tau = position = velocity = None
+            if self.reading is not None:
+                tau = self._safe()
+                position = np.clip(self.reading.q, self.robot.lower, self.robot.upper)
+                velocity = np.zeros(self.robot.na)
+            source = 'safe'
         if not self.plant.simulated:
             self._in_time = self._in_time + 1 if age == 0 else 0
             self.armed = self.armed or self._in_time >= self.p('arm_ticks')
             if not self.armed:
-                tau = position = None   # arming: only read; the servos keep torque-on's goal
+                tau = position = velocity = None   # arming: only read; the servos keep
+                #                                    torque-on's goal
                 source = 'arming'
         if self.reading is not None and source != 'arming' and (
                 self.seen_command or source == 'controller'):
@@ -381,7 +411,9 @@ class HardwareInterface(LifecycleNode):
             self.counts[f'ticks_{source}'] += 1
             if source == 'controller':
                 self.counts[f'command_age_{age}'] += 1
-            self.plant.tick(tau, position)
+            with self._lock:
+                gains = self.gains
+            self.plant.tick(tau, position, velocity, gains)
             self.tick += 1
             self.reading = self.plant.reading()
             if self.reading is not None:

@@ -113,12 +113,17 @@ class ServoPlant:
         if self.driver.state in (State.ACTIVE, State.SAFE):
             self.driver.deactivate()
 
-    def tick(self, tau, position=None):
-        """Read, then write torques (and goal angles) in the robot's order; returns TickResult."""
+    def tick(self, tau, position=None, velocity=None, gains=None):
+        """Read, then write torques and, for position loops, targets [rad, rad/s] with
+        `gains` (kp [N m/rad], kd [N m s/rad]), all in the robot's order; returns TickResult."""
         from rotation_control.servo.commands import Command
-        cmd = None if tau is None else Command(
-            tau=np.asarray(tau)[self._to_bus],
-            q=None if position is None else np.asarray(position)[self._to_bus])
+
+        def bus(values):
+            return None if values is None else np.asarray(values, dtype=float)[self._to_bus]
+
+        kp, kd = (None, None) if gains is None else gains
+        cmd = None if tau is None else Command(tau=bus(tau), q=bus(position), v=bus(velocity),
+                                               kp=bus(kp), kd=bus(kd))
         result = self.driver.tick(cmd)
         self.last = result
         return result

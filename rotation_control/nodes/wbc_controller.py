@@ -1,11 +1,16 @@
-"""`wbc_controller`: joint torques for each tick on ``/joint_commands``.
+"""`wbc_controller`: joint commands for each tick on ``/joint_commands``.
 
 Waits for ``/joint_states``, ``/odom``, the excursion and ``/active_contacts`` of one tick, runs
 the behavior's controller with that contact set (the QP's second pass) and publishes a
-sensor_msgs/JointState whose ``effort`` holds the torques [N m], ``position`` and ``velocity`` the
-joint state the QP planned for the end of the step (q + h (v + h a) within the limits [rad],
-v + h a [rad/s]: the targets of servos that close their own loop), and whose stamp is the tick's,
-so the hardware applies it to exactly that tick.
+sensor_msgs/JointState whose ``effort`` holds the torques [N m], whose ``position`` [rad] and
+``velocity`` [rad/s] hold the targets of servos that close their own loop (torque-consistent:
+with the gains below their loop makes the QP's torques over the step;
+control/servo_targets.py), and whose stamp is the tick's, so the hardware applies it to exactly
+that tick.
+
+The gains go out latched on ``/joint_command_gains``, a sensor_msgs/JointState used as a named
+per-joint array: ``position`` = stiffness kp [N m/rad], ``velocity`` = damping kd [N m s/rad],
+``effort`` empty (common_interfaces has no gains type; see the README).
 """
 import sys
 
@@ -37,6 +42,10 @@ class WbcControllerNode(Node):
         self.robot = self.step.robot
         self.pub = self.create_publisher(JointState, '/joint_commands', qos.STATE,
                                          event_callbacks=qos.quiet_publisher())
+        self.gains_pub = self.create_publisher(JointState, '/joint_command_gains', qos.LATCHED)
+        gains = self.step.gains
+        self.gains_pub.publish(cv.joint_state(self.get_clock().now().nanoseconds,
+                                              self.robot.joint_names, gains.kp, gains.kd))
         self.last = None
         self.failures = 0
         subscribe_tick(self, self._on_tick, lambda ns: self.last and self.pub.publish(self.last),

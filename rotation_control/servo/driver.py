@@ -7,7 +7,8 @@ and return delay 0, and warns about a slow USB latency timer; :meth:`activate` t
 from the present positions (no jump); :meth:`deactivate` and :meth:`shutdown` turn it off.
 
 Each :meth:`tick` does one (Fast) Sync Read of present current, velocity and position, every
-`hardware_error_period` ticks one read of Hardware Error Status, and one Sync Write of the command.
+`hardware_error_period` ticks one read of Hardware Error Status, and one Sync Write of the command
+(in current-based position mode, first one of the position loop's gains whenever they change).
 Failed transfers are counted by kind and retried up to `retries` times; `fault_ticks` failed
 ticks in a row put the robot in the safe state (torque off, or hold). In the safe state the driver
 keeps ticking: it reconnects a lost port, reboots servos after a hardware-error shutdown, and once
@@ -28,7 +29,7 @@ from rotation_control.errors import ServoError
 from rotation_control.servo import units
 from rotation_control.servo.bus_io import BusIO, TransferError
 from rotation_control.servo.commands import (CommandError, check_command, encode_currents,
-                                             encode_positions)
+                                             encode_gains, encode_positions, servo_goal_angles)
 from rotation_control.servo.control_table import (READ_BLOCK, TABLE, FAULT_NAMES, HardwareError,
                                                   OperatingMode)
 from rotation_control.servo.protocol import from_le
@@ -96,6 +97,7 @@ class ServoDriver:
         self._ticks = 0
         self._safe_pending = False
         self._was_active = False
+        self._gains_written = None    # {id: bytes} of Position D..P Gain last written
 
     # ----- lifecycle -------------------------------------------------------------------------
     def configure(self):
@@ -219,6 +221,7 @@ class ServoDriver:
                 LOG.warning(message)
 
     def _torque_on_from_present(self):
+        self._gains_written = None        # a recovery may follow a reboot (gains back to default)
         reading, ticks = self._read_state()
         self.reading = reading
         if any(j.mode == OperatingMode.CURRENT_BASED_POSITION for j in self.joints):
@@ -326,7 +329,9 @@ class ServoDriver:
         tau = np.asarray(command.tau, dtype=float)
         try:
             if any(j.mode == OperatingMode.CURRENT_BASED_POSITION for j in self.joints):
-                payload = encode_positions(tau, np.asarray(command.q, float), ticks, self.joints)
+                if command.has_gains:
+                    self._write_gains(command.kp, command.kd)
+                payload = encode_positions(tau, servo_goal_angles(command), ticks, self.joints)
                 self._retrying(lambda: self.bus.sync_write(102, 18, payload))
             else:
                 self._retrying(lambda: self.bus.sync_write(102, 2, encode_currents(tau,
@@ -335,6 +340,19 @@ class ServoDriver:
             return self._failed_tick(exc.kind)
         self.counters['commands_written'] += 1
         return TickResult(self.reading, True)
+
+    def _write_gains(self, kp, kd):
+        """Position D, I (0) and P Gain of the current-based position joints, when they differ
+        from those last written (RAM items: written with torque on, lost at a reboot)."""
+        position = [k for k, j in enumerate(self.joints)
+                    if j.mode == OperatingMode.CURRENT_BASED_POSITION]
+        payload = encode_gains([kp[k] for k in position], [kd[k] for k in position],
+                               [self.joints[k] for k in position])
+        if payload == self._gains_written:
+            return
+        self._retrying(lambda: self.bus.sync_write(TABLE['position_d_gain'].address, 6, payload))
+        self._gains_written = payload
+        self.counters['gain_writes'] += 1
 
     # ----- faults ----------------------------------------------------------------------------
     def _failed_tick(self, kind):

@@ -285,31 +285,67 @@ class ServoBus:
         return []
 
     # ----- physics coupling ------------------------------------------------------------------
-    def joint_torques(self):
-        """{joint name: torque [N·m]} the servos apply now (0 with torque off)."""
-        torques = {}
+    def joint_torques(self, state=None):
+        """{joint name: torque [N·m]} the servos apply (0 with torque off).
+
+        Current mode: the Goal Current. Current-based position mode: the position loop
+        (:meth:`position_loop`) at the joint state `state`, {joint: (q [rad], v [rad/s])}, or,
+        without one, at the Present Position and Present Velocity."""
+        return self.torque_law()(state)
+
+    def torque_law(self):
+        """The servos' torques as a function of the joint state (see :meth:`joint_torques`),
+        with the registers read now: they hold still within one control period."""
+        loops, fixed = [], {}
         for servo_id, joint in self.joints.items():
             servo = self.servos[servo_id]
             if not servo.get('torque_enable'):
-                torques[joint.name] = 0.0
+                fixed[joint.name] = 0.0
             elif servo.get('operating_mode') == OperatingMode.CURRENT_BASED_POSITION:
-                torques[joint.name] = self._position_loop(servo, joint)
+                loops.append((joint, servo.get('goal_position'),
+                              servo.get('position_p_gain') / units.P_GAIN_SCALE,
+                              servo.get('position_d_gain') / units.D_GAIN_SCALE
+                              * units.LOOP_TIME_UNIT, abs(servo.get('goal_current')),
+                              servo.get('present_position'),
+                              units.velocity_to_rad_s(servo.get('present_velocity'))
+                              / units.RAD_PER_TICK))
             else:
-                torques[joint.name] = units.current_to_torque(
+                fixed[joint.name] = units.current_to_torque(
                     servo.get('goal_current'), servo.model, joint.direction)
-        return torques
 
-    def _position_loop(self, servo, joint):
-        """Current-based position mode: PD towards Goal Position, clipped to Goal Current."""
-        error = servo.get('goal_position') - servo.get('present_position')
-        stiffness = servo.get('position_p_gain') / 128.0          # counts per tick, empirical
-        counts = stiffness * error - 0.5 * servo.get('present_velocity')
-        limit = abs(servo.get('goal_current')) or servo.get('current_limit')
+        def law(state=None):
+            torques = dict(fixed)
+            for joint, goal, kp, kd, limit, present, present_rate in loops:
+                if state is None or joint.name not in state:
+                    ticks, rate = present, present_rate
+                else:
+                    q, v = state[joint.name]
+                    ticks = units.rad_to_ticks(q, joint.direction, joint.offset)
+                    rate = joint.direction * v / units.RAD_PER_TICK
+                torques[joint.name] = self.position_loop(joint, goal, kp, kd, limit, ticks, rate)
+            return torques
+        return law
+
+    @staticmethod
+    def position_loop(joint, goal, kp, kd, limit, ticks, rate):
+        """Torque [N·m] of current-based position mode at encoder angle `ticks` turning at
+        `rate` [ticks/s]: current = kp e - kd rate, e = `goal` - ticks, clipped to `limit`
+        (|Goal Current|, the mode's current limit), with kp = P/128 [counts/tick] and
+        kd = D/16 * 1 ms (the D term acts on the error's rate in ticks per ms). Our model of
+        the servo's PD loop, run at every physics substep (the servo's loop is far faster than
+        the bus); the Position I Gain is not modelled."""
+        counts = kp * (goal - ticks) - kd * rate
         counts = max(-limit, min(limit, counts))
-        return units.current_to_torque(counts, servo.model, joint.direction)
+        return units.current_to_torque(counts, joint.model, joint.direction)
 
     def _apply_to_physics(self):
-        if self.physics is not None and self.joints:
+        if self.physics is None or not self.joints:
+            return
+        position = any(self.servos[i].get('operating_mode') == OperatingMode.CURRENT_BASED_POSITION
+                       and self.servos[i].get('torque_enable') for i in self.joints)
+        if position and hasattr(self.physics, 'apply_law'):
+            self.physics.apply_law(self.torque_law())
+        else:
             self.physics.apply(self.joint_torques())
 
     def _sync_from_physics(self):

@@ -15,7 +15,7 @@ class RecordingPhysics:
     """`physics` with every step appended to the JSON-lines file at `path`.
 
     Args:
-        physics: a physics with ``apply``, ``read`` and ``snapshot``.
+        physics: a physics with ``apply``, ``apply_law``, ``read`` and ``snapshot``.
         path: file to write (truncated at start).
         torque_on: callable returning how many servos have torque on (or None).
     """
@@ -33,6 +33,13 @@ class RecordingPhysics:
     def apply(self, joint_torques):
         """Step the physics (see the wrapped physics), then record the new state."""
         self.physics.apply(joint_torques)
+        self.steps += 1
+        self._write()
+
+    def apply_law(self, law):
+        """Step the physics with servos closing their own loop (see the wrapped physics), then
+        record the new state."""
+        self.physics.apply_law(law)
         self.steps += 1
         self._write()
 

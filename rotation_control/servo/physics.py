@@ -5,6 +5,8 @@
 (a bench test rig); :class:`SimulatorPhysics` drives a simulator backend of the humanoid
 (``rotation_control.sim``: MuJoCo, or the LCP simulator once it is registered there).
 """
+import inspect
+
 import numpy as np
 
 from rotation_control.errors import ConfigError, ServoError
@@ -51,6 +53,7 @@ class SimulatorPhysics:
             raise ConfigError(f"servo joints {missing} are not joints of the simulated robot; "
                               f"its joints: {', '.join(self.names)}")
         self.tau = np.zeros(len(self.names))
+        self._substep_feedback = 'feedback' in inspect.signature(backend.step).parameters
         self._warm_up()
 
     def _warm_up(self):
@@ -78,6 +81,28 @@ class SimulatorPhysics:
                 'com': np.round(com, 6).tolist(), 'q': np.round(state.q[7:], 6).tolist(),
                 'tau': np.round(self.tau, 5).tolist(),
                 'touching': [n for n, t in zip(contacts.names, contacts.touching) if t]}
+
+    def apply_law(self, law):
+        """Step one control period with the torques `law(state)` of the joint state, state =
+        {joint: (q [rad], v [rad/s])} -> {joint: torque [N·m]} (others 0): servos closing their
+        own loop. A backend whose ``step`` takes ``feedback`` (MuJoCo) evaluates it at every
+        physics substep; others (the LCP simulator, one step per period) once, at the start."""
+        names, index = self.names, {n: k for k, n in enumerate(self.names)}
+
+        def feedback(q, v):
+            torques = law({n: (float(q[k]), float(v[k])) for k, n in enumerate(names)})
+            tau = np.zeros(len(names))
+            for name, value in torques.items():
+                tau[index[name]] = value
+            self.tau = tau
+            return tau
+
+        if self._substep_feedback:
+            self.backend.step(self.tau, feedback=feedback)
+        else:
+            state = self.backend.state()
+            n = len(names)
+            self.backend.step(feedback(np.asarray(state.q)[-n:], np.asarray(state.v)[-n:]))
 
     def read(self):
         """{joint: (q, v, tau)} from the simulator state."""

@@ -4,10 +4,23 @@ Joint angle q [rad] = direction * (ticks - 2048) * 2π/4096 + offset; joint velo
 direction * counts * 0.229 rev/min; joint torque [N·m] = direction * counts * current_unit [A] *
 torque_constant [N·m/A]. `direction` is +1 or -1 and `offset` the joint angle at the servo's
 centre (config/servos.yaml).
+
+Position-loop gains (current-based position mode) follow the loop law of our emulator
+(:meth:`rotation_control.servo.emulator.ServoBus.position_loop`): current [counts] =
+P/128 * e [ticks] + D/16 * de/dt [ticks/ms], e = Goal Position - Present Position. A joint
+stiffness kp [N·m/rad] and damping kd [N·m·s/rad] map to the registers Position P Gain(84) and
+Position D Gain(80) through it. ROBOTIS gives the registers' scale (KPP = P/128, KPD = D/16) but
+not the loop's physical units; on a real servo these conversions want a calibration (a step
+response per model) before the gains are trusted.
 """
 import math
 
 from rotation_control.servo.control_table import CENTER_TICKS, TICKS_PER_REV, VELOCITY_UNIT
+
+GAIN_MAX = 16383             # largest value of the Position P/D Gain registers
+P_GAIN_SCALE = 128.0         # KPP = Position P Gain / 128
+D_GAIN_SCALE = 16.0          # KPD = Position D Gain / 16
+LOOP_TIME_UNIT = 1e-3        # s: the D term's error rate is in ticks per ms
 
 RAD_PER_TICK = 2.0 * math.pi / TICKS_PER_REV
 RAD_S_PER_VELOCITY_UNIT = VELOCITY_UNIT * 2.0 * math.pi / 60.0
@@ -51,3 +64,28 @@ def current_to_torque(counts, model, direction=1):
 def torque_to_current(tau, model, direction=1):
     """Goal Current counts [rounded] that produce joint torque `tau` [N·m]."""
     return amps_to_current(direction * tau / model.torque_constant, model)
+
+
+def _torque_per_count(model):
+    """Joint torque of one current count [N·m]."""
+    return model.current_unit * model.torque_constant
+
+
+def stiffness_to_p_gain(kp, model):
+    """Position P Gain(84) [rounded] for a joint stiffness `kp` [N·m/rad]."""
+    return int(round(P_GAIN_SCALE * kp * RAD_PER_TICK / _torque_per_count(model)))
+
+
+def p_gain_to_stiffness(gain, model):
+    """Joint stiffness [N·m/rad] of a Position P Gain(84) value."""
+    return gain / P_GAIN_SCALE * _torque_per_count(model) / RAD_PER_TICK
+
+
+def damping_to_d_gain(kd, model):
+    """Position D Gain(80) [rounded] for a joint damping `kd` [N·m·s/rad]."""
+    return int(round(D_GAIN_SCALE * kd * RAD_PER_TICK / (LOOP_TIME_UNIT * _torque_per_count(model))))
+
+
+def d_gain_to_damping(gain, model):
+    """Joint damping [N·m·s/rad] of a Position D Gain(80) value."""
+    return gain / D_GAIN_SCALE * LOOP_TIME_UNIT * _torque_per_count(model) / RAD_PER_TICK

@@ -102,14 +102,25 @@ class MujocoBackend(SimBackend):
         mujoco.mj_forward(self.model, self.data)
         self._warnings[:] = self._warning_counts()
 
-    def step(self, tau):
-        """Hold torques `tau` [N m] (clipped to the effort limits) for one control period."""
+    def step(self, tau, feedback=None):
+        """Hold torques `tau` [N m] (clipped to the effort limits) for one control period.
+
+        With `feedback`, a function of the joint angles and rates (q [rad], v [rad/s], shape
+        (na,)) returning joint torques [N m], the torques are instead ``feedback(q, v)`` taken
+        anew at the start of each physics substep: a servo closing its own position loop faster
+        than the control rate (:meth:`rotation_control.servo.physics.SimulatorPhysics.apply_law`).
+        """
         tau = np.asarray(tau, dtype=float)
         if tau.shape != (self.robot.na,):
             raise SimulationError(f'torque vector has shape {tau.shape}, expected ({self.robot.na},)')
         _check_finite('torque command', tau)
         self.data.ctrl[self._act_idx] = actuator_torque(self.robot, tau)
         for _ in range(self.substeps):
+            if feedback is not None:
+                law = np.asarray(feedback(self.data.qpos[self._qpos_idx],
+                                          self.data.qvel[self._qvel_idx]), dtype=float)
+                _check_finite('servo feedback torque', law)
+                self.data.ctrl[self._act_idx] = actuator_torque(self.robot, law)
             mujoco.mj_step(self.model, self.data)
         # Once per control period: MuJoCo counts every warning (and the reset it makes), so none
         # within the period is missed, and checking after each substep cost ~0.45 ms a tick.
