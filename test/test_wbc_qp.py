@@ -384,7 +384,7 @@ def test_assembler_falls_back_to_the_terms_for_other_objectives(robot, roll_qps)
 def test_kernels_are_compiled_once_before_the_first_tick(robot):
     """Every numba kernel of the control tick has its one specialization loaded when the
     controller is made; a roll's ticks then add none (a new one would compile mid-run)."""
-    from rotation_control.control import (contact_points, contact_supervisor,
+    from rotation_control.control import (contact_points, contact_supervisor, servo_targets,
                                           torque_free_assembly, wbc_controller, wbc_problem)
     from rotation_control.control.objectives import symmetry
     from rotation_control.indices import centroidal
@@ -392,7 +392,8 @@ def test_kernels_are_compiled_once_before_the_first_tick(robot):
     kernels = [wbc_problem._acceleration_bounds, torque_free_assembly.assemble,
                contact_points.near_corners, contact_supervisor.geometry_wrenches,
                contact_supervisor.loaded_geometries, wbc_controller.dynamics_terms,
-               centroidal.solve_3x3, joint_tree.joint_placements, symmetry._rows]
+               centroidal.solve_3x3, joint_tree.joint_placements, symmetry._rows,
+               servo_targets._targets]
     behavior = make_behavior('forward_roll', robot)
     before = {k.__name__: list(k.signatures) for k in kernels}
     assert all(before.values()), before

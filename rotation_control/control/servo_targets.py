@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from rotation_control._jit import njit
 from rotation_control.errors import ConfigError, unknown_choice
 
 
@@ -57,11 +58,23 @@ def torque_consistent_targets(q, v, a, tau, h, gains, lower, upper):
     """(q* [rad], v* [rad/s], clipped) for joints at angles `q`, rates `v`, planned accelerations
     `a` [rad/s^2] and torques `tau` [N·m] over a step `h` [s] (module doc); each (na,), and
     `clipped` the number of targets the joint limits `lower`, `upper` cut back."""
-    q, v, a, tau = (np.asarray(x, dtype=float) for x in (q, v, a, tau))
-    velocity = v + 0.5 * h * a
-    mean = q + 0.5 * h * v + h * h / 6.0 * a
-    after = q + h * v + 0.5 * h * h * a
-    offset = np.divide(tau, gains.kp, out=np.zeros_like(tau), where=gains.kp > 0)
-    wanted = np.where(gains.kp > 0, mean + offset, after)
-    position = np.minimum(np.maximum(wanted, lower), upper)
-    return position, velocity, int(np.count_nonzero(position != wanted))
+    position, velocity = np.empty(len(q)), np.empty(len(q))
+    clipped = _targets(q, v, a, tau, float(h), gains.kp, lower, upper, position, velocity)
+    return position, velocity, int(clipped)
+
+
+@njit
+def _targets(q, v, a, tau, h, kp, lower, upper, position, velocity):
+    """The module doc's targets into `position` and `velocity`; returns how many were clipped
+    (compiled: a control tick's output stage, one loop instead of a dozen numpy calls)."""
+    clipped = 0
+    for i in range(q.shape[0]):
+        velocity[i] = v[i] + 0.5 * h * a[i]
+        if kp[i] > 0.0:
+            wanted = q[i] + 0.5 * h * v[i] + h * h / 6.0 * a[i] + tau[i] / kp[i]
+        else:
+            wanted = q[i] + h * v[i] + 0.5 * h * h * a[i]
+        position[i] = min(max(wanted, lower[i]), upper[i])
+        if position[i] != wanted:
+            clipped += 1
+    return clipped

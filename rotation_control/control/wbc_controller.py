@@ -151,6 +151,8 @@ class WholeBodyController:
         # (the supervisor's test loads geometry_wrenches, which the output uses as well)
         self.supervisor.select(ctx.points, ctx.points.world_forces(np.zeros(3 * ctx.points.count)),
                                centroidal.com)
+        torque_consistent_targets(q[7:], v[6:], v[6:], v[6:], self.dt, self.servo_gains,
+                                  robot.lower, robot.upper)
 
     def context(self, q, v, centroidal, excursion_rotation, targets):
         """Dynamics terms of one tick and the pass-1 contact points."""
