@@ -3,6 +3,7 @@
 The real robot on its Dynamixel bus, free-running at the control rate, with the control graph.
 Declared once in config/graphs/servo_bringup.yaml, which `rotation-control launch servo_bringup`
 starts the same way without ROS 2's launch installed. Arguments: port, baud, servo_config,
+operating_mode,
 behavior, robot, control_rate, orientation_source (flat_foot: the bus has no IMU), arm_ticks,
 composed, realtime_priority, stats_path (see `rotation-control launch --show-args
 servo_bringup`).

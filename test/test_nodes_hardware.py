@@ -200,6 +200,21 @@ def test_dynamixel_backend_without_a_bus_fails_configure_with_a_clear_error(tmp_
         procs.stop_all()
 
 
+def test_unknown_operating_mode_is_refused_naming_the_valid_ones(tmp_path):
+    """`operating_mode:=position` (not a mode the driver runs): the node refuses to start and
+    names the valid modes, before any port is opened."""
+    procs = Processes(next_domain(), tmp_path)
+    try:
+        proc = procs.node('hardware_interface', '-p', 'backend:=dynamixel',
+                          '-p', 'operating_mode:=position')
+        assert proc.wait(timeout=60) != 0
+        text = log_text(proc)
+        assert "operating_mode 'position'" in text, text[-2000:]
+        assert 'current, current_based_position' in text
+    finally:
+        procs.stop_all()
+
+
 def test_integer_for_a_float_parameter_is_taken_as_a_float(tmp_path):
     """`-p control_rate:=50` (an integer where the default is 50.0) starts the nodes: the
     hardware ticks at 50 Hz, and estimator and supervisor given integers run the tick."""

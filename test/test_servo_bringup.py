@@ -130,17 +130,14 @@ def _read_lines(path):
     return out
 
 
-def _servo_config(tmp, mode):
-    """config/servos.yaml with every joint in operating `mode` and a reply timeout for an
-    emulator sharing 2 loaded cores with the graph (the servos' 4 ms is for a USB adapter; the
-    physics tests of the driver use 50 ms)."""
+def _servo_config(tmp):
+    """config/servos.yaml with a reply timeout for an emulator sharing 2 loaded cores with the
+    graph (the servos' 4 ms is for a USB adapter; the physics tests of the driver use 50 ms)."""
     import yaml
 
     from rotation_control.config_files import load_yaml
     config, _ = load_yaml('servos.yaml')
     config['driver']['timeout'] = REPLY_TIMEOUT
-    for joint in config['joints'].values():
-        joint['operating_mode'] = mode
     path = tmp / 'servos.yaml'
     path.write_text(yaml.safe_dump(config))
     return path
@@ -166,7 +163,7 @@ def bringup(request, tmp_path_factory):
     mode = request.param
     tmp = tmp_path_factory.mktemp(f'servo_bringup_{mode}')
     link, sim_stats, hw_stats = tmp / 'ttyDXL', tmp / 'emulator.jsonl', tmp / 'hardware.json'
-    servos = _servo_config(tmp, mode)
+    servos = _servo_config(tmp)
     domain = next_domain()
     procs = Processes(domain, tmp)
     probe = None
@@ -182,6 +179,7 @@ def bringup(request, tmp_path_factory):
         launcher = procs.start('launch', [
             sys.executable, '-m', 'rotation_control.cli', 'launch', 'servo_bringup',
             f'port:={link}', 'baud:=4000000', f'servo_config:={servos}', 'behavior:=stand',
+            f'operating_mode:={mode}',   # the graph's argument: every servo in `mode`
             f'control_rate:={RATE}',
             'realtime_priority:=0', 'composed:=true', f'arm_ticks:={ARM_TICKS}',
             f'stale_ticks:={STALE_TICKS}',

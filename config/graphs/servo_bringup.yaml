@@ -9,6 +9,7 @@ arguments:
   port: {default: '', description: 'serial port (empty = the one in the servo config)'}
   baud: {default: 0, description: 'baud rate [bit/s] (0 = the one in the servo config)'}
   servo_config: {default: servos.yaml, description: 'bus config (config/ name or path)'}
+  operating_mode: {default: '', description: "every servo's mode: current | current_based_position ('' = the bus config's)"}
   behavior: {default: stand, description: 'behavior: hold | stand | forward_roll'}
   robot: {default: humanoid.yaml, description: 'robot config (config/ name or path)'}
   control_rate: {default: 200.0, description: 'control rate [Hz]'}
@@ -26,6 +27,7 @@ nodes:
     servo_config: ${servo_config}
     port: ${port}
     baudrate: ${baud}        # bit/s
+    operating_mode: ${operating_mode}   # '' = each joint's from the servo config
     configure_attempts: 2    # bring-ups tried before configure fails
     control_rate: ${control_rate}         # Hz
     stale_ticks: ${stale_ticks}  # ticks a command stays valid before the safe command

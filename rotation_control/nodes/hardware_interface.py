@@ -61,6 +61,8 @@ PARAMETERS = {  # name: (default, description with units)
     'port': ('', 'dynamixel: serial port, overrides the bus config when set'),
     'configure_attempts': (2, 'dynamixel: bring-ups tried (port opened anew each time)'),
     'baudrate': (0, 'dynamixel: baud rate [bit/s], overrides the bus config when non-zero'),
+    'operating_mode': ('', "dynamixel: every servo's operating mode, current | "
+                           "current_based_position, overriding the bus config when set"),
     'diagnostics_period': (1.0, 'period of /diagnostics [s]'),
     'realtime_priority': (0, 'free-running: SCHED_FIFO priority of the loop thread (0: normal)'),
     'stats_path': ('', 'write tick statistics (JSON) here at shutdown when set'),
@@ -130,7 +132,7 @@ class HardwareInterface(LifecycleNode):
         for attempt in range(1, attempts + 1):
             try:
                 return make_plant(self.robot, self.p('backend'), self.dt, self.p('servo_config'),
-                                  self.p('port'), self.p('baudrate'))
+                                  self.p('port'), self.p('baudrate'), self.p('operating_mode'))
             except ServoError as exc:
                 if attempt == attempts:
                     raise
@@ -495,6 +497,9 @@ def _check(name, value):
         return f'{name} must be >= 1, got {value}'
     if name == 'stale_ticks' and value < 1:
         return f'stale_ticks must be >= 1, got {value}'
+    if name == 'operating_mode' and value not in ('', 'current', 'current_based_position'):
+        return (f"operating_mode '{value}' is not one of current, current_based_position "
+                "('' keeps the bus config's)")
     if name == 'safe_damping' and value < 0:
         return f'safe_damping must be >= 0 N m s/rad, got {value}'
     return ''

@@ -141,8 +141,10 @@ class ServoPlant:
         self.driver.shutdown()
 
 
-def make_plant(robot, backend, control_dt, servo_config='servos.yaml', port='', baudrate=0):
-    """A SimPlant for ``mujoco``/``lcp``, a ServoPlant (configured) for ``dynamixel``."""
+def make_plant(robot, backend, control_dt, servo_config='servos.yaml', port='', baudrate=0,
+               operating_mode=''):
+    """A SimPlant for ``mujoco``/``lcp``, a ServoPlant (configured) for ``dynamixel``; `port`,
+    `baudrate` and every servo's `operating_mode` override the bus config when set."""
     if backend == 'dynamixel':
         try:
             from rotation_control.servo.config import load_bus_config
@@ -151,11 +153,19 @@ def make_plant(robot, backend, control_dt, servo_config='servos.yaml', port='', 
             raise ConfigError(f'backend dynamixel needs rotation_control.servo.driver, which does '
                               f'not import here ({exc}); install the servo extras or choose a '
                               'simulator (mujoco, lcp)') from exc
+        from dataclasses import replace
+
+        from rotation_control.servo.config import MODES
         config = load_bus_config(servo_config)
         if port or baudrate:
-            from dataclasses import replace
             config = replace(config, **({'port': port} if port else {}),
                              **({'baudrate': int(baudrate)} if baudrate else {}))
+        if operating_mode:
+            if operating_mode not in MODES:
+                from rotation_control.errors import unknown_choice
+                raise unknown_choice('operating_mode', operating_mode, MODES)
+            config = replace(config, joints=tuple(replace(j, mode=MODES[operating_mode])
+                                                  for j in config.joints))
         driver = ServoDriver(config)
         driver.configure()
         return ServoPlant(robot, driver)
