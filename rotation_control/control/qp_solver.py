@@ -44,12 +44,18 @@ class ProxQpSolver:
         max_iter: iteration cap of a solve from the equality-constrained initial guess.
         warm_max_iter: iteration cap of a warm-started solve; one that does not converge within
             it is solved again from the equality-constrained guess (up to `max_iter`).
+        warm_rho: ProxQP's proximal parameter at the start of a warm solve (its default, 1e-6,
+            for cold ones). Smaller, the hard warm solves (contact changes, 20-50 iterations)
+            take fewer iterations: on a roll's QPs the p99 per solve went from 1.8-2.1 to
+            1.4-1.7 ms at 1e-7 and 1e-8, with every roll check unchanged; at 1e-9 the LCP roll
+            loses a cycle, so 1e-7 keeps two decades from that.
     """
 
     name = 'proxqp'
 
-    def __init__(self, eps_abs=1e-9, max_iter=300, warm_max_iter=50):
+    def __init__(self, eps_abs=1e-9, max_iter=300, warm_max_iter=50, warm_rho=1e-7):
         self.eps_abs, self.max_iter, self.warm_max_iter = eps_abs, max_iter, warm_max_iter
+        self.warm_rho = warm_rho
         self._workspaces = {}
 
     def _workspace(self, problem):
@@ -64,7 +70,7 @@ class ProxQpSolver:
             settings.verbose = False
             # the penalties a warm start begins from (see solve)
             self._workspaces[key] = qp = (qp, settings, settings.default_mu_eq,
-                                          settings.default_mu_in, settings.default_rho)
+                                          settings.default_mu_in, self.warm_rho)
         return qp, fresh
 
     def solve(self, problem):
@@ -77,9 +83,10 @@ class ProxQpSolver:
             self._cold(qp, settings, args)
         else:
             # Warm: the previous tick's primal and dual solution, but ProxQP's penalty
-            # parameters back at their defaults. Kept from the previous solve they can be far
-            # from what this tick needs: a roll's warm solves then took up to ~3000 iterations
-            # where a cold start takes 50 (see `rotation-control bench wbc`).
+            # parameters back at their defaults (the proximal one at `warm_rho`). Kept from the
+            # previous solve they can be far from what this tick needs: a roll's warm solves
+            # then took up to ~3000 iterations where a cold start takes 50 (see
+            # `rotation-control bench wbc`).
             settings.initial_guess = _WARM
             settings.max_iter = self.warm_max_iter
             qp.update(*args, mu_eq=mu_eq, mu_in=mu_in, rho=rho)
