@@ -186,33 +186,32 @@ def test_free_running_loop_counts_deadlines_and_falls_back_on_stale_commands(tmp
         procs.stop_all()
 
 
-def test_dynamixel_backend_without_a_bus_fails_configure_with_a_clear_error(tmp_path):
-    """backend dynamixel on a port that does not exist: configure fails, the error names the
-    port, and the process exits non-zero (a launcher then takes the graph down)."""
+def _failed_start(tmp_path, *parameters):
+    """Log of a hardware_interface started with `parameters` (name:=value), which must exit
+    non-zero (a launcher then takes the graph down)."""
     procs = Processes(next_domain(), tmp_path)
     try:
-        proc = procs.node('hardware_interface', '-p', 'backend:=dynamixel',
-                          '-p', 'port:=/dev/rotation_control_no_such_port')
+        proc = procs.node('hardware_interface', *[a for p in parameters for a in ('-p', p)])
         assert proc.wait(timeout=60) != 0
-        text = log_text(proc)
-        assert 'configure failed' in text and '/dev/rotation_control_no_such_port' in text
+        return log_text(proc)
     finally:
         procs.stop_all()
+
+
+def test_dynamixel_backend_without_a_bus_fails_configure_with_a_clear_error(tmp_path):
+    """backend dynamixel on a port that does not exist: configure fails, the error names the
+    port, and the process exits non-zero."""
+    text = _failed_start(tmp_path, 'backend:=dynamixel',
+                         'port:=/dev/rotation_control_no_such_port')
+    assert 'configure failed' in text and '/dev/rotation_control_no_such_port' in text
 
 
 def test_unknown_operating_mode_is_refused_naming_the_valid_ones(tmp_path):
     """`operating_mode:=position` (not a mode the driver runs): the node refuses to start and
     names the valid modes, before any port is opened."""
-    procs = Processes(next_domain(), tmp_path)
-    try:
-        proc = procs.node('hardware_interface', '-p', 'backend:=dynamixel',
-                          '-p', 'operating_mode:=position')
-        assert proc.wait(timeout=60) != 0
-        text = log_text(proc)
-        assert "operating_mode 'position'" in text, text[-2000:]
-        assert 'current, current_based_position' in text
-    finally:
-        procs.stop_all()
+    text = _failed_start(tmp_path, 'backend:=dynamixel', 'operating_mode:=position')
+    assert "operating_mode 'position'" in text, text[-2000:]
+    assert 'current, current_based_position' in text
 
 
 def test_integer_for_a_float_parameter_is_taken_as_a_float(tmp_path):

@@ -5,7 +5,8 @@ position mode, goal angles `q` [rad] and rates `v` [rad/s] with the loop's stiff
 [N·m/rad] and damping `kd` [N·m·s/rad], each shape (n,) (see
 :mod:`rotation_control.control.servo_targets`: such targets make the servo's own loop produce
 `tau`). The servo's loop is tau = kp (q_goal - q) - kd dq/dt, with no velocity input, so the angle
-written is :func:`servo_goal_angles`: q + kd v / kp, the same torque as kp (q - q) + kd (v - dq/dt).
+written is :func:`servo_goal_angles`, q_goal = q + kd v / kp: the loop then makes
+kp (q - q_now) + kd (v - dq/dt), the law the targets were made for.
 A command with a non-finite value, the wrong shape, a torque beyond the servo's stall torque, an
 angle outside the joint's position limits or a gain its register cannot hold is refused:
 :func:`check_command` names the reason and nothing reaches the bus.

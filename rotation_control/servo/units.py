@@ -83,7 +83,8 @@ def p_gain_to_stiffness(gain, model):
 
 def damping_to_d_gain(kd, model):
     """Position D Gain(80) [rounded] for a joint damping `kd` [N·m·s/rad]."""
-    return int(round(D_GAIN_SCALE * kd * RAD_PER_TICK / (LOOP_TIME_UNIT * _torque_per_count(model))))
+    per_count = LOOP_TIME_UNIT * _torque_per_count(model)
+    return int(round(D_GAIN_SCALE * kd * RAD_PER_TICK / per_count))
 
 
 def d_gain_to_damping(gain, model):
