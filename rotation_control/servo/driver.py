@@ -97,7 +97,7 @@ class ServoDriver:
         self._ticks = 0
         self._safe_pending = False
         self._was_active = False
-        self._gains_written = None    # {id: bytes} of Position D..P Gain last written
+        self._gains_written = None    # (kp, kd) last written to the Position P/D Gains
 
     # ----- lifecycle -------------------------------------------------------------------------
     def configure(self):
@@ -344,14 +344,16 @@ class ServoDriver:
     def _write_gains(self, kp, kd):
         """Position D, I (0) and P Gain of the current-based position joints, when they differ
         from those last written (RAM items: written with torque on, lost at a reboot)."""
+        written = self._gains_written
+        if (written is not None and np.array_equal(written[0], kp)
+                and np.array_equal(written[1], kd)):
+            return
         position = [k for k, j in enumerate(self.joints)
                     if j.mode == OperatingMode.CURRENT_BASED_POSITION]
         payload = encode_gains([kp[k] for k in position], [kd[k] for k in position],
                                [self.joints[k] for k in position])
-        if payload == self._gains_written:
-            return
         self._retrying(lambda: self.bus.sync_write(TABLE['position_d_gain'].address, 6, payload))
-        self._gains_written = payload
+        self._gains_written = (np.array(kp, dtype=float), np.array(kd, dtype=float))
         self.counters['gain_writes'] += 1
 
     # ----- faults ----------------------------------------------------------------------------
@@ -390,9 +392,9 @@ class ServoDriver:
         self.bus.sync_write(TABLE['operating_mode'].address, 1, modes)
         ticks = {j.id: units.rad_to_ticks(q, j.direction, j.offset)
                  for j, q in zip(self.joints, reading.q)}
-        limits = np.array([j.max_torque for j in self.joints])
         hold_joints = [_as_position_joint(j) for j in self.joints]
-        self.bus.sync_write(102, 18, encode_positions(limits, reading.q, ticks, hold_joints))
+        self.bus.sync_write(102, 18, encode_positions(np.zeros(len(self.joints)), reading.q,
+                                                      ticks, hold_joints))
         self.bus.sync_write(TABLE['torque_enable'].address, 1, {i: b'\x01' for i in self.ids})
 
     def _drop_port(self):
