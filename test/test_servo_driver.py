@@ -169,6 +169,22 @@ def test_tick_reads_joints_and_writes_currents(emu, driver):
         I.FAST_SYNC_READ, I.FAST_SYNC_READ, I.SYNC_WRITE]         # hardware error check
 
 
+def test_mixed_modes_come_on_holding_without_current(emu):
+    """Torque on with some joints in current-based position mode and the others in current
+    mode: the position joints hold their present angle, the current-mode ones get 0 current."""
+    joints = tuple(dataclasses.replace(j, mode=OperatingMode.CURRENT_BASED_POSITION)
+                   if j.name.startswith('l_') else j for j in BASE.joints)
+    d = ServoDriver(dataclasses.replace(bus_config(emu.path), joints=joints))
+    d.configure()
+    d.activate()
+    for j in joints:
+        if j.mode == OperatingMode.CURRENT_BASED_POSITION:
+            assert servo(emu, j.id, 'goal_position') == servo(emu, j.id, 'present_position')
+        else:
+            assert servo(emu, j.id, 'goal_current') == 0, j.name
+    d.shutdown()
+
+
 def test_current_based_position_command(emu):
     """In current-based position mode the goal angle is written, with the current of the stall
     torque as the loop's limit (the loop makes the torque); without gains, none are written."""

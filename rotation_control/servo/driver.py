@@ -225,8 +225,8 @@ class ServoDriver:
         reading, ticks = self._read_state()
         self.reading = reading
         if any(j.mode == OperatingMode.CURRENT_BASED_POSITION for j in self.joints):
-            hold = encode_positions(np.array([j.max_torque for j in self.joints]), reading.q,
-                                    ticks, self.joints)
+            # position joints hold the present angle; any current-mode joint gets 0 current
+            hold = encode_positions(np.zeros(len(self.joints)), reading.q, ticks, self.joints)
             self.bus.sync_write(102, 18, hold)
         else:
             self.bus.sync_write(102, 2, encode_currents(np.zeros(len(self.joints)), self.joints))
