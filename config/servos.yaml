@@ -37,3 +37,5 @@ driver:
   timeout: 0.004             # s, reply timeout of one transfer (plus the bytes' wire time)
   latency_timer_max: 1.0     # ms, warn if the USB adapter's latency timer is above this
   reconnect_period: 50       # ticks between attempts to reopen a lost port or reboot a servo
+  warn_window: 10.0          # s: WARN this long after a failed tick or a refused command, ...
+  warn_retries: 3            # ... and while more retried transfers than this fall within it

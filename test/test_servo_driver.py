@@ -288,6 +288,38 @@ def test_corrupt_reply_is_retried_within_the_tick(emu, driver):
     counters = driver.status()['counters']
     assert counters['crc_error'] == 1 and counters['retries'] == 1
     assert counters.get('failed_ticks', 0) == 0
+    assert driver.status()['level'] == 'ok' and driver.status()['recent_faults'] == {'retry': 1}
+
+
+def test_diagnostics_level_follows_recent_faults(emu):
+    """Retried transfers are counted and warn only above `warn_retries` within `warn_window`; a
+    failed tick warns for `warn_window`; then the level is OK again, the counters kept."""
+    now = [100.0]
+    d = ServoDriver(bus_config(emu.path, warn_window=5.0, warn_retries=2), clock=lambda: now[0])
+    d.configure()
+    d.activate()
+    try:
+        for _ in range(2):
+            emu.call('bus', 'corrupt_replies', 1)
+            assert d.tick(Command(np.zeros(N))).written
+        assert d.status()['level'] == 'ok' and d.status()['recent_faults'] == {'retry': 2}
+        emu.call('bus', 'corrupt_replies', 1)
+        assert d.tick(Command(np.zeros(N))).written
+        assert d.status()['level'] == 'warn'          # a third retry within the window
+        now[0] += 5.1
+        assert d.status()['level'] == 'ok' and d.status()['recent_faults'] == {}
+        emu.call('bus', 'drop_replies', 2)            # the transfer and its one retry
+        assert d.tick(Command(np.zeros(N))).reading is None
+        assert d.status()['recent_faults'] == {'retry': 1, 'failed_tick': 1}
+        now[0] += 4.9
+        assert d.tick(Command(np.zeros(N))).written
+        assert d.status()['level'] == 'warn'          # the failed tick is 4.9 s old
+        now[0] += 0.2
+        status = d.status()
+        assert status['level'] == 'ok' and status['state'] == 'active'
+        assert status['counters']['failed_ticks'] == 1 and status['counters']['retries'] == 4
+    finally:
+        d.shutdown()
 
 
 def test_missing_replies_safe_state_then_recovery(emu, driver):

@@ -42,7 +42,10 @@ class DriverSettings:
     `retries`: extra attempts of a failed transfer within one tick; `fault_ticks`: consecutive
     failed ticks before the safe state; `safe_state`: 'torque_off' or 'hold' (current-based
     position at the last good position); `hardware_error_period`: ticks between Hardware Error
-    Status reads; `timeout` [s]: reply timeout of one transfer; `latency_timer_max` [ms].
+    Status reads; `timeout` [s]: reply timeout of one transfer; `latency_timer_max` [ms];
+    `warn_window` [s] and `warn_retries`: the driver's level is WARN for `warn_window` after a
+    failed tick or a refused command, and while more than `warn_retries` transfers needed a
+    retry within the last `warn_window` (a single retried transfer is counted, not a warning).
     """
 
     retries: int = 2
@@ -52,6 +55,8 @@ class DriverSettings:
     timeout: float = 0.004
     latency_timer_max: float = 1.0
     reconnect_period: int = 50
+    warn_window: float = 10.0
+    warn_retries: int = 3
 
 
 @dataclass(frozen=True)

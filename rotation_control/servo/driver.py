@@ -98,6 +98,7 @@ class ServoDriver:
         self._safe_pending = False
         self._was_active = False
         self._gains_written = None    # (kp, kd) last written to the Position P/D Gains
+        self._recent = collections.deque()   # (clock time, 'failed_tick' | 'rejected' | 'retry')
 
     # ----- lifecycle -------------------------------------------------------------------------
     def configure(self):
@@ -290,6 +291,7 @@ class ServoDriver:
                         self._drop_port()
                     raise
                 self.counters['retries'] += 1
+                self._event('retry')
                 time.sleep(self.settings.timeout / 4)      # let late replies arrive, then drop them
                 try:
                     self.bus.clear()
@@ -319,6 +321,7 @@ class ServoDriver:
             check_command(command, self.joints)
         except CommandError as exc:
             self.counters['rejected_commands'] += 1
+            self._event('rejected')
             self.counters[f'rejected.{exc.reason}'] += 1
             self.last_error = str(exc)
             self._rejected_in_row += 1
@@ -359,6 +362,7 @@ class ServoDriver:
     # ----- faults ----------------------------------------------------------------------------
     def _failed_tick(self, kind):
         self.counters['failed_ticks'] += 1
+        self._event('failed_tick')
         self._failed_ticks += 1
         self._good_ticks = 0
         if self._failed_ticks >= self.settings.fault_ticks and self.state == State.ACTIVE:
@@ -460,8 +464,9 @@ class ServoDriver:
 
     # ----- diagnostics -----------------------------------------------------------------------
     def status(self):
-        """Plain-data status for /diagnostics: state, `level` ('ok', 'warn', 'error'),
-        counters, hardware errors by servo, the last error, warnings."""
+        """Plain-data status for /diagnostics: state, `level` ('ok', 'warn', 'error'; see
+        :meth:`_level`), counters since start, the last `warn_window`'s faults, hardware errors
+        by servo, the last error, warnings."""
         return {
             'state': self.state.value,
             'level': self._level(),
@@ -473,18 +478,38 @@ class ServoDriver:
             'hardware_errors': {i: [k for k, b in FAULT_NAMES.items() if bits & b]
                                 for i, bits in self.hardware_errors.items()},
             'failed_ticks_in_row': self._failed_ticks,
+            'recent_faults': self.recent_faults(),
             'last_error': self.last_error,
             'warnings': list(self.warnings),
         }
 
 
+    def _event(self, kind):
+        self._recent.append((self.clock(), kind))
+
+    def recent_faults(self):
+        """Failed ticks, refused commands and retried transfers of the last `warn_window` s,
+        by kind."""
+        horizon = self.clock() - self.settings.warn_window
+        while self._recent and self._recent[0][0] < horizon:
+            self._recent.popleft()
+        return dict(collections.Counter(kind for _, kind in self._recent))
+
     def _level(self):
-        """'error' in the safe state, 'warn' after faults or with warnings, else 'ok'."""
+        """'error' in the safe state; 'warn' with warnings, after a hardware error (until the
+        driver is made again), for `warn_window` after a failed tick or a refused command, and
+        while more than `warn_retries` retried transfers fall within that window; else 'ok'.
+
+        A transfer that one retry recovered leaves the tick intact (it is counted): a bus that
+        drops a reply now and then is healthy, one that does it every second is not."""
         if self.state == State.SAFE:
             return 'error'
-        faults = ('missing_reply', 'crc_error', 'port_lost', 'tx_error', 'hardware_errors',
-                  'rejected_commands')
-        return 'warn' if self.warnings or any(self.counters[k] for k in faults) else 'ok'
+        recent = self.recent_faults()
+        if (self.warnings or self.counters['hardware_errors'] or self.counters['reboots']
+                or recent.get('failed_tick') or recent.get('rejected')
+                or recent.get('retry', 0) > self.settings.warn_retries):
+            return 'warn'
+        return 'ok'
 
 
 def _as_position_joint(joint):
