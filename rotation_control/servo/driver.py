@@ -483,7 +483,6 @@ class ServoDriver:
             'warnings': list(self.warnings),
         }
 
-
     def _event(self, kind):
         self._recent.append((self.clock(), kind))
 
