@@ -31,6 +31,8 @@ contact_margin: 0.005         # m: candidate points this close to the ground may
 supervisor:                   # Section VI inclusion test
   force_threshold: 1.0        # N
   torque_threshold: 0.1       # N·m about the CM
+solver: proxqp                # the QP solver: proxqp (ProxSuite's dense ProxQP, warm-started per
+                              #   problem size) or daqp (DAQP's dual active set; README, bench wbc)
 eliminate_torques: true       # solve the QP over (gamma, a, lambda), tau substituted from Eq. 2's
                               #   joint rows (same optimum, about half the solve time); false: the
                               #   full x = (tau, gamma, a, lambda)

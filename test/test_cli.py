@@ -118,27 +118,33 @@ def test_missing_config_file_lists_configs():
               'humanoid.yaml')
 
 
-def test_bench_wbc_prints_its_figures_as_json():
+@pytest.mark.parametrize('loop_solver', ['', 'daqp'])
+def test_bench_wbc_prints_its_figures_as_json(loop_solver):
     """`rotation-control bench wbc --json` on a short roll: per-tick and per-solve figures, each
-    solver's ratio to warm ProxQP, the QP sizes with and without tau, and the targets."""
+    solver's ratio to the loop's own (warm ProxQP, or DAQP with --loop-solver daqp), the QP
+    sizes with and without tau, and the targets."""
     import json
     import subprocess
     import sys
+    extra = ['--loop-solver', loop_solver] if loop_solver else []
     out = subprocess.run([sys.executable, '-m', 'rotation_control.cli', 'bench', 'wbc',
-                          '--duration', '0.5', '--json'], capture_output=True, text=True,
+                          '--duration', '0.5', '--json', *extra], capture_output=True, text=True,
                          timeout=300, check=True)
     figures = json.loads(out.stdout)
+    in_loop = f"{loop_solver or 'proxqp'}_warm"
+    assert figures['loop_solver'] == (loop_solver or 'proxqp')
     assert figures['ticks'] == 30 and figures['tick']['n'] == 30
     assert 0 <= figures['ticks_pass2_reused_pass1'] <= 30
     assert set(figures['where_the_time_goes_median_ms']) == {
         'indices', 'targets', 'context', 'build', 'solve', 'select', 'output'}
     solvers = figures['qp_solve']
-    assert {'proxqp_warm', 'proxqp_cold', 'proxqp_sparse', 'quadprog', 'daqp',
+    assert {in_loop, 'proxqp_cold', 'proxqp_sparse', 'quadprog', 'daqp',
             'proxqp_warm_replay', 'proxqp_warm_replay_with_tau'} <= set(solvers)
-    assert solvers['proxqp_warm']['ratio_to_proxqp_warm'] == 1.0
+    assert solvers[in_loop]['ratio_to_in_loop'] == 1.0
+    assert solvers[in_loop]['n'] >= 30   # one per tick, two on ticks with a second pass
     for name, s in solvers.items():
         assert s['median_ms'] > 0 and s['p99_ms'] >= s['median_ms'], name
-        assert s['ratio_to_proxqp_warm'] == s['median_ms'] / solvers['proxqp_warm']['median_ms']
+        assert s['ratio_to_in_loop'] == s['median_ms'] / solvers[in_loop]['median_ms']
     sizes = figures['qp_size_median']
     assert sizes['variables_with_tau'] - sizes['variables'] == 21   # the humanoid's joints
     assert figures['targets_ms'] == {'median_tick': 1.0, 'p99_tick': 2.5}

@@ -1,5 +1,5 @@
 """Forward roll acceptance (issue 3, item 2; issue 4 under --sim lcp): the real behavior, 10 s in
-MuJoCo and in our LCP simulator, judged by roll_report.
+MuJoCo and in our LCP simulator (and in MuJoCo with DAQP as the QP solver), judged by roll_report.
 
 From a crouch the humanoid rolls forward continuously: at least 3 full cycles (roll_report's
 cycles: push-off of the feet to the next push-off), each advancing the whole-body excursion about
@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from rotation_control.behaviors import make_behavior
+from rotation_control.control.qp_solver import make_solver
 from rotation_control.roll_metrics import roll_report
 from rotation_control.runner import Runner
 from rotation_control.sim import make_backend
@@ -25,16 +26,19 @@ MAX_OUT_OF_PLANE_DEG = 15.0
 MAX_HEAD_LOAD = 0.10     # body weights
 
 
-@pytest.fixture(scope='module', params=['mujoco', 'lcp'])
+@pytest.fixture(scope='module', params=['mujoco', 'lcp', 'mujoco+daqp'])
 def roll(robot, request):
     """(run log, roll report) of the forward roll behavior of config/behaviors.yaml, in MuJoCo
-    and in the LCP simulator (with the behavior's by_sim settings for it)."""
-    sim = request.param
+    and in the LCP simulator (with the behavior's by_sim settings for it), and in MuJoCo with
+    DAQP as the controller's QP solver (``solver: daqp``) instead of ProxSuite."""
+    sim, _, solver = request.param.partition('+')
     behavior = make_behavior('forward_roll', robot, sim=sim)
+    if solver:
+        behavior.controller.solver = make_solver(solver)
     log = Runner(robot, make_backend(sim, robot), behavior).run(DURATION)
     report = roll_report(log, robot, joint_tolerance=JOINT_TOLERANCE)
     report['sim'] = sim
-    print(f'\nforward roll ({sim}):', report)
+    print(f'\nforward roll ({request.param}):', report)
     return log, report
 
 

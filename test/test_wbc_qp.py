@@ -6,9 +6,11 @@ import pinocchio as pin
 import pytest
 
 from rotation_control.behaviors import make_behavior
-from rotation_control.control.qp_solver import ProxQpSolver, QpSolversSolver
+from rotation_control.control.qp_solver import (DaqpSolver, ProxQpSolver, QpSolversSolver,
+                                                make_solver)
 from rotation_control.control.targets import Targets
 from rotation_control.control.wbc_controller import WholeBodyController
+from rotation_control.errors import ConfigError
 from rotation_control.indices import centroidal_state
 from rotation_control.runner import Runner
 from rotation_control.sim import make_backend
@@ -56,6 +58,51 @@ def test_a_second_solver_finds_the_same_optimum(roll_qps):
     print(f'\nproxqp vs quadprog: max |dtau| {worst_tau:.2e} N m, max rel. objective gap {worst_obj:.2e}')
     assert worst_obj < 1e-4  # both solve to ~1e-6 absolute residuals
     assert worst_tau < 1e-2
+
+
+def test_daqp_in_the_loop_finds_proxqps_optimum(roll_qps):
+    """DAQP as the controller's solver (``solver: daqp``): warm-started from the previous active
+    set tick after tick, on the torque-free QPs ProxQP solved on the roll, it finds the same
+    optimum (objective and torques) within the constraints, and the warm start saves
+    active-set iterations."""
+    warm = DaqpSolver()
+    worst_tau, worst_obj, iterations = 0.0, 0.0, {'warm': 0, 'cold': 0}
+    for problem, solution, out in roll_qps:
+        qp = out.qp
+        result = warm.solve(qp)
+        assert result.found, result.status
+        assert result.primal_residual < 1e-6
+        iterations['warm'] += result.iterations
+        iterations['cold'] += DaqpSolver().solve(qp).iterations
+        x = qp.expand(result.x)
+        assert max(problem.residuals(x).values()) < 1e-6
+        tau = problem.vars.tau
+        worst_tau = max(worst_tau, np.abs(x[tau] - solution.x[tau]).max())
+        f, f_ref = problem.objective(x), problem.objective(solution.x)
+        worst_obj = max(worst_obj, abs(f - f_ref) / max(1.0, abs(f_ref)))
+    print(f'\ndaqp vs proxqp: max |dtau| {worst_tau:.2e} N m, rel. objective gap '
+          f'{worst_obj:.2e}, active-set iterations {iterations}')
+    assert worst_obj < 1e-6
+    assert worst_tau < 1e-3
+    assert iterations['warm'] < iterations['cold']
+
+
+def test_daqp_reports_an_infeasible_qp_and_starts_afresh(roll_qps):
+    """An infeasible QP (one effort row with l > u) comes back not found, with DAQP's status and
+    no solution, instead of raising; the next feasible one of that size solves from scratch."""
+    qp = roll_qps[20][2].qp
+    solver = DaqpSolver()
+    assert solver.solve(qp).found
+    l = qp.l.copy()
+    l[-1] = qp.u[-1] + 1.0
+    bad = solver.solve(replace(qp, l=l))
+    assert not bad.found and bad.status == 'infeasible' and np.all(np.isnan(bad.x))
+    assert solver.solve(qp).found
+
+
+def test_an_unknown_solver_is_refused_naming_the_choices():
+    with pytest.raises(ConfigError, match="unknown QP solver 'osqp'.*valid choices: daqp, proxqp"):
+        make_solver('osqp')
 
 
 def test_the_qp_without_torques_has_the_full_qps_optimum(roll_qps):

@@ -8,7 +8,10 @@ context (pinocchio's dynamics terms and the contact points), build (QP assembly)
 again by other solvers in the same process for comparison.
 
 ``proxqp_warm`` is each solve as the controller makes it inside the loop (ProxQP on the
-torque-free QP of control/torque_elimination.py, and expanding its solution to x). The replays
+torque-free QP of control/torque_elimination.py, and expanding its solution to x); with
+``--loop-solver daqp`` the loop's solver is DAQP (control/qp_solver.py's DaqpSolver, warm-started
+with the previous active set) and that entry is ``daqp_warm``. Ratios are to the in-loop entry.
+The replays
 solve the same ticks' QPs back to back, warm-started, with nothing else
 running in between (so caches stay warm): ``proxqp_warm_replay`` the torque-free QPs,
 ``proxqp_warm_replay_with_tau`` the full ones, x = (tau, gamma, a, lambda): their ratio is what
@@ -29,11 +32,14 @@ def add_arguments(parser):
     parser.add_argument('--duration', type=float, default=4.0, help='simulated time [s]')
     parser.add_argument('--solvers', default='quadprog,daqp',
                         help='qpsolvers backends to compare on the same QPs (comma separated)')
+    parser.add_argument('--loop-solver', default='', choices=('', 'proxqp', 'daqp'),
+                        help="the controller's own QP solver in the loop ('' = config/wbc.yaml's)")
 
 
 def run(args):
     from rotation_control.behaviors import make_behavior
-    from rotation_control.control.qp_solver import ProxQpSolver, ProxQpSparseSolver, QpSolversSolver
+    from rotation_control.control.qp_solver import (ProxQpSolver, ProxQpSparseSolver,
+                                                    QpSolversSolver, make_solver)
     from rotation_control.indices import centroidal_state
     from rotation_control.model import RobotModel
     from rotation_control.runner import Runner
@@ -45,6 +51,9 @@ def run(args):
     runner = Runner(robot, backend, behavior)
     runner.reset()
     controller = behavior.controller
+    if args.loop_solver:
+        controller.solver = make_solver(args.loop_solver)
+    in_loop = f'{controller.solver.name}_warm'
     stage_names = ('indices', 'targets', 'context', 'build', 'solve', 'select', 'output')
     stages = {name: [] for name in stage_names + ('tick',)}
     problems = []
@@ -71,21 +80,19 @@ def run(args):
         backend.step(out.tau)
         runner.excursion.step(indices.angular_velocity, backend.control_dt)
     controller.timing = None
-    figures = {'behavior': args.behavior, 'ticks': n,
+    figures = {'behavior': args.behavior, 'loop_solver': controller.solver.name, 'ticks': n,
                'tick': summarize(stages['tick']),
                'ticks_pass2_reused_pass1': reused,
                'where_the_time_goes_median_ms': {k: summarize(v)['median_ms']
                                                  for k, v in stages.items() if k != 'tick'}}
     # What the controller's solver got: the torque-free QPs (or the full ones, if configured so).
     solved = [p for p in problems if p is not None]
-    solvers = {'proxqp_warm': None, 'proxqp_cold': ProxQpSolver(),
+    solvers = {'proxqp_cold': ProxQpSolver(),
                'proxqp_sparse': ProxQpSparseSolver()}
     for name in filter(None, args.solvers.split(',')):
         solvers[name] = QpSolversSolver(name)
-    per_solve = {'proxqp_warm': solves}
+    per_solve = {in_loop: solves}
     for name, solver in solvers.items():
-        if solver is None:
-            continue
         times = []
         for problem in solved:
             if name == 'proxqp_cold':
@@ -106,8 +113,8 @@ def run(args):
             warm.solve(problem)
             times.append(time.perf_counter() - t0)
         per_solve[name] = times
-    base = summarize(per_solve['proxqp_warm'])['median_ms']
-    figures['qp_solve'] = {name: {**summarize(t), 'ratio_to_proxqp_warm':
+    base = summarize(per_solve[in_loop])['median_ms']
+    figures['qp_solve'] = {name: {**summarize(t), 'ratio_to_in_loop':
                                   summarize(t)['median_ms'] / base}
                            for name, t in per_solve.items()}
     figures['qp_size_median'] = {'variables': int(np.median([p.H.shape[0] for p in solved])),

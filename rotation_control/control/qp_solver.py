@@ -4,12 +4,19 @@ The number of contact points changes the QP's size; a ProxSuite workspace is all
 size and reused (updated and warm-started from its previous solution) whenever that size comes
 back. Tolerance and iteration cap keep a solve bounded; a solve that does not converge comes back
 with ``found = False`` and the status, never an exception.
+
+:class:`DaqpSolver` is the controller's other choice (``solver: daqp`` in config/wbc.yaml): a
+dual active-set method, warm-started with the previous solve's active set. ProxSuite is the
+default; `rotation-control bench wbc --loop-solver daqp` measures the tick with DAQP in the loop.
 """
 import time
 from dataclasses import dataclass
 
+import daqp
 import numpy as np
 import proxsuite
+
+from rotation_control.errors import unknown_choice
 
 INF = 1e20  # ProxSuite's "no bound"
 
@@ -113,6 +120,81 @@ class ProxQpSolver:
 _WARM = proxsuite.proxqp.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
 _COLD = proxsuite.proxqp.InitialGuess.EQUALITY_CONSTRAINED_INITIAL_GUESS
 _SOLVED = proxsuite.proxqp.QPSolverOutput.PROXQP_SOLVED
+
+
+class DaqpSolver:
+    """DAQP (a dual active-set solver) on the same problem, warm-started tick to tick.
+
+    DAQP takes simple bounds, then general rows ``blower <= A x <= bupper`` with a type per row:
+    the bounds lb/ub come first, then the equalities A x = b (type 5), then l <= C x <= u. The
+    warm start marks the rows that were active in the previous solve of the same size (type bit
+    1), the way a workspace of :class:`ProxQpSolver` carries its previous solution.
+
+    Args:
+        primal_tol: largest constraint violation of a solution (DAQP's default 1e-6).
+        iter_limit: active-set changes before a solve gives up (reported, not raised).
+    """
+
+    name = 'daqp'
+    BIG = 1e30   # DAQP's "no bound"
+
+    def __init__(self, primal_tol=1e-6, iter_limit=1000):
+        self.settings = {'primal_tol': float(primal_tol), 'iter_limit': int(iter_limit)}
+        self._active = {}   # (n, n_eq, n_in) -> rows active in the last solve of that size
+
+    def solve(self, problem):
+        """Solve `problem` (a WbcProblem or TorqueFreeProblem); returns a :class:`QpSolution`."""
+        n, n_eq = problem.H.shape[0], problem.A.shape[0]
+        key = (n, n_eq, problem.C.shape[0])
+        rows = np.vstack([problem.A, problem.C])
+        upper = np.minimum(np.concatenate([problem.ub, problem.b, problem.u]), self.BIG)
+        lower = np.maximum(np.concatenate([problem.lb, problem.b, problem.l]), -self.BIG)
+        sense = np.zeros(upper.size, dtype=np.int32)
+        sense[n:n + n_eq] = 5
+        active = self._active.get(key)
+        if active is not None:
+            sense[active] |= 1
+        t0 = time.perf_counter()
+        x, _, flag, info = daqp.solve(problem.H, problem.g, rows, upper, lower, sense,
+                                      **self.settings)
+        elapsed = time.perf_counter() - t0
+        x = np.asarray(x, dtype=float)
+        found = flag == 1 and bool(np.isfinite(x.sum()))   # a NaN or inf sums to one
+        if found:
+            lam = np.asarray(info['lam'])
+            active = np.flatnonzero(lam)
+            self._active[key] = active[(active < n) | (active >= n + n_eq)]
+        else:
+            self._active.pop(key, None)   # the next solve of this size starts from scratch
+        return QpSolution(x if found else np.full(n, np.nan), found, _DAQP_STATUS.get(flag,
+                          f'exitflag {flag}'), int(info['iterations']),
+                          primal_violation(problem, x) if found else np.nan, np.nan, elapsed)
+
+
+# DAQP's exit flags (https://darnstrom.github.io/daqp/parameters)
+_DAQP_STATUS = {1: 'solved', 2: 'solved_soft', -1: 'infeasible', -2: 'cycling',
+                -3: 'unbounded', -4: 'iteration_limit', -5: 'nonconvex',
+                -6: 'initial_active_set_infeasible'}
+
+
+def primal_violation(problem, x):
+    """Largest violation of `problem`'s constraints at x (equalities, rows and bounds) [their
+    units]."""
+    worst = 0.0
+    if problem.b.size:
+        worst = np.max(np.abs(problem.A @ x - problem.b))
+    if problem.l.size:
+        cx = problem.C @ x
+        worst = max(worst, np.max(problem.l - cx), np.max(cx - problem.u))
+    return float(max(worst, np.max(problem.lb - x), np.max(x - problem.ub), 0.0))
+
+
+def make_solver(name):
+    """The controller's QP solver called `name` in config/wbc.yaml's ``solver``."""
+    solvers = {'proxqp': ProxQpSolver, 'daqp': DaqpSolver}
+    if name not in solvers:
+        raise unknown_choice('QP solver', name, solvers, where='config/wbc.yaml (solver)')
+    return solvers[name]()
 
 
 class QpSolversSolver:

@@ -30,7 +30,7 @@ from rotation_control.control.objectives.symmetry import SymmetryObjective
 from rotation_control.control.objectives.zero_work import (ForceRegularizationObjective,
                                                            RegularizationObjective,
                                                            ZeroWorkObjective)
-from rotation_control.control.qp_solver import ProxQpSolver
+from rotation_control.control.qp_solver import make_solver
 from rotation_control.control.qp_variables import QpVariables
 from rotation_control.control.servo_targets import ServoGains, torque_consistent_targets
 from rotation_control.control.targets import Targets
@@ -98,7 +98,8 @@ class WholeBodyController:
         robot: the robot model.
         config: gains and weights per objective, as in config/wbc.yaml (see :func:`load_config`).
         dt: control period h [s] of the zero-work condition v_{t+h} = J (v + h a).
-        solver: QP solver (default: :class:`ProxQpSolver`).
+        solver: QP solver (default: the config's ``solver``, ProxSuite's dense ProxQP unless it
+            says ``daqp``; see control/qp_solver.py).
     """
 
     def __init__(self, robot, config=None, dt=1 / 60, solver=None):
@@ -120,7 +121,7 @@ class WholeBodyController:
             self.objectives.append(SymmetryObjective(**symmetry))
         self.supervisor = ContactSupervisor(robot, **cfg['supervisor'])
         self.contact_points = ContactPointFinder(robot)
-        self.solver = solver or ProxQpSolver()
+        self.solver = solver or make_solver(cfg.get('solver', 'proxqp'))
         self._limit_margin = float(cfg['joint_limits']['margin'])
         self._limit_horizon = cfg['joint_limits'].get('horizon')
         self.eliminate_torques = bool(cfg.get('eliminate_torques', True))
