@@ -88,8 +88,9 @@ def test_daqp_in_the_loop_finds_proxqps_optimum(roll_qps):
 
 
 def test_daqp_reports_an_infeasible_qp_and_starts_afresh(roll_qps):
-    """An infeasible QP (one effort row with l > u) comes back not found, with DAQP's status and
-    no solution, instead of raising; the next feasible one of that size solves from scratch."""
+    """An infeasible QP (one effort row with l > u), or one that needs more than the iteration
+    cap, comes back not found, with DAQP's status and no solution, instead of raising; the next
+    feasible one of that size solves from scratch."""
     qp = roll_qps[20][2].qp
     solver = DaqpSolver()
     assert solver.solve(qp).found
@@ -98,6 +99,8 @@ def test_daqp_reports_an_infeasible_qp_and_starts_afresh(roll_qps):
     bad = solver.solve(replace(qp, l=l))
     assert not bad.found and bad.status == 'infeasible' and np.all(np.isnan(bad.x))
     assert solver.solve(qp).found
+    capped = DaqpSolver(iter_limit=1).solve(qp)
+    assert not capped.found and capped.status == 'iteration_limit'
 
 
 def test_an_unknown_solver_is_refused_naming_the_choices():
