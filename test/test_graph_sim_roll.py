@@ -192,16 +192,19 @@ def test_controller_killed_safe_command_then_resume(graph):
     assert diagnostics_values(warn)['command_source'] == 'safe'
     assert int(diagnostics_values(warn)['last_fallback_ticks']) <= 3
     # From the applied commands: after the last controller tick, the next ones are joint damping.
-    joints = {stamp_of(m): np.asarray(m.velocity) for _, m in probe.get('joints')}
-    applied = [(t, stamp_of(m), np.asarray(m.effort)) for t, m in probe.get('applied')]
+    # The /diagnostics WARN can reach the probe before that tick's applied command and joint
+    # state do (on loaded cores by a good fraction of a second): poll for them.
+    def safe_commands():
+        joints = {stamp_of(m): np.asarray(m.velocity) for _, m in probe.get('joints')}
+        applied = [(t, stamp_of(m), np.asarray(m.effort)) for t, m in probe.get('applied')]
+        safe = {s for t, s, e in applied if t > killed_at and s in joints
+                and np.allclose(e, -0.5 * joints[s], atol=1e-9)}
+        return safe and (applied, safe)
 
-    def is_safe(stamp, effort):
-        return stamp in joints and np.allclose(effort, -0.5 * joints[stamp], atol=1e-9)
-
-    first_safe = min((s for t, s, e in applied if t > killed_at and is_safe(s, e)), default=None)
-    assert first_safe is not None, 'no safe command was applied'
+    applied, safe = wait_for(safe_commands, 5, what='a safe command among the applied ones')
+    first_safe = min(safe)
     # by stamp, not by arrival: the probe may receive a tick's command after the kill
-    last_controller = max(s for _, s, e in applied if s < first_safe and not is_safe(s, e))
+    last_controller = max(s for _, s, _ in applied if s < first_safe)
     assert (first_safe - last_controller) // TICK_NS <= 3
     wait_for(lambda: 'applying the safe command' in log_text(launcher), 10,
              what='the fallback in the log')
