@@ -103,6 +103,23 @@ def test_daqp_reports_an_infeasible_qp_and_starts_afresh(roll_qps):
     assert not capped.found and capped.status == 'iteration_limit'
 
 
+def test_daqp_finds_the_optimum_from_any_warm_start(roll_qps):
+    """DAQP repairs a poor initial active set itself (why DaqpSolver makes no cold second
+    attempt): from 20 random ones, each marking a random share of the bounds and rows active,
+    the same optimum as from scratch."""
+    qp = roll_qps[20][2].qp
+    reference = DaqpSolver().solve(qp)
+    n, n_eq, n_in = qp.H.shape[0], qp.A.shape[0], qp.C.shape[0]
+    rows = np.concatenate([np.arange(n), n + n_eq + np.arange(n_in)])
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        solver = DaqpSolver()
+        solver._active[(n, n_eq, n_in)] = rng.choice(rows, rng.integers(1, rows.size), False)
+        result = solver.solve(qp)
+        assert result.found, result.status
+        np.testing.assert_allclose(result.x, reference.x, atol=1e-6)
+
+
 def test_an_unknown_solver_is_refused_naming_the_choices():
     with pytest.raises(ConfigError, match="unknown QP solver 'osqp'.*valid choices: daqp, proxqp"):
         make_solver('osqp')

@@ -128,7 +128,9 @@ class DaqpSolver:
     DAQP takes simple bounds, then general rows ``blower <= A x <= bupper`` with a type per row:
     the bounds lb/ub come first, then the equalities A x = b (type 5), then l <= C x <= u. The
     warm start marks the rows that were active in the previous solve of the same size (type bit
-    1), the way a workspace of :class:`ProxQpSolver` carries its previous solution.
+    1), the way a workspace of :class:`ProxQpSolver` carries its previous solution. DAQP repairs
+    a poor initial active set itself (tested with random ones), so there is no second, cold
+    attempt; a failed solve forgets its size's active set.
 
     Args:
         primal_tol: largest constraint violation of a solution (DAQP's default 1e-6).
@@ -176,7 +178,7 @@ class DaqpSolver:
 # DAQP's exit flags (https://darnstrom.github.io/daqp/parameters)
 _DAQP_STATUS = {1: 'solved', 2: 'solved_soft', -1: 'infeasible', -2: 'cycling',
                 -3: 'unbounded', -4: 'iteration_limit', -5: 'nonconvex',
-                -6: 'initial_active_set_infeasible'}
+                -6: 'overdetermined_initial_active_set', -7: 'time_limit', -8: 'unsupported'}
 
 
 def primal_violation(problem, x):
