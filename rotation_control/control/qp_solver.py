@@ -170,27 +170,16 @@ class DaqpSolver:
             self._active[key] = active[(active < n) | (active >= n + n_eq)]
         else:
             self._active.pop(key, None)   # the next solve of this size starts from scratch
-        return QpSolution(x if found else np.full(n, np.nan), found, _DAQP_STATUS.get(flag,
-                          f'exitflag {flag}'), int(info['iterations']),
-                          primal_violation(problem, x) if found else np.nan, np.nan, elapsed)
+        status = _DAQP_STATUS.get(flag, f'exitflag {flag}')
+        violation = max(problem.residuals(x).values()) if found else np.nan
+        return QpSolution(x if found else np.full(n, np.nan), found, status,
+                          int(info['iterations']), violation, np.nan, elapsed)
 
 
 # DAQP's exit flags (https://darnstrom.github.io/daqp/parameters)
 _DAQP_STATUS = {1: 'solved', 2: 'solved_soft', -1: 'infeasible', -2: 'cycling',
                 -3: 'unbounded', -4: 'iteration_limit', -5: 'nonconvex',
                 -6: 'overdetermined_initial_active_set', -7: 'time_limit', -8: 'unsupported'}
-
-
-def primal_violation(problem, x):
-    """Largest violation of `problem`'s constraints at x (equalities, rows and bounds) [their
-    units]."""
-    worst = 0.0
-    if problem.b.size:
-        worst = np.max(np.abs(problem.A @ x - problem.b))
-    if problem.l.size:
-        cx = problem.C @ x
-        worst = max(worst, np.max(problem.l - cx), np.max(cx - problem.u))
-    return float(max(worst, np.max(problem.lb - x), np.max(x - problem.ub), 0.0))
 
 
 def make_solver(name):

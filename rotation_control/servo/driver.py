@@ -484,14 +484,18 @@ class ServoDriver:
         }
 
     def _event(self, kind):
-        self._recent.append((self.clock(), kind))
+        now = self.clock()
+        self._recent.append((now, kind))
+        self._forget_before(now - self.settings.warn_window)   # bounded without status calls
+
+    def _forget_before(self, horizon):
+        while self._recent and self._recent[0][0] < horizon:
+            self._recent.popleft()
 
     def recent_faults(self):
         """Failed ticks, refused commands and retried transfers of the last `warn_window` s,
         by kind."""
-        horizon = self.clock() - self.settings.warn_window
-        while self._recent and self._recent[0][0] < horizon:
-            self._recent.popleft()
+        self._forget_before(self.clock() - self.settings.warn_window)
         return dict(collections.Counter(kind for _, kind in self._recent))
 
     def _level(self):
