@@ -122,3 +122,31 @@ def test_by_sim_settings_merge_over_the_section_for_that_simulator_only():
         assert behavior_section(section, other)['controller']['contact_margin'] == 0.005
     with pytest.raises(ConfigError, match='valid choices: lcp, mujoco'):
         behavior_section({'by_sim': {'bullet': {}}}, 'lcp')
+
+
+def test_clock_selection_runs_at_the_target_and_stays_within_the_lead_of_the_body(robot):
+    """`selection: clock`: the reference phase advances by omega_hat h per tick while the body's
+    excursion is within `phase_lead` of it, and is held at the lead's edge otherwise."""
+    from types import SimpleNamespace
+    import pinocchio as pin
+    from rotation_control.behaviors.forward_roll import ForwardRollBehavior
+    from rotation_control.config_files import load_yaml
+    configs, path = load_yaml('behaviors.yaml')
+    config = dict(configs['forward_roll'], selection='clock', phase_lead=0.4, angular_velocity=3.0)
+    behavior = ForwardRollBehavior(robot, config, path, dt=0.01)
+    q, v = behavior.initial_state()
+    from rotation_control.indices.centroidal import centroidal_state
+    centroidal = centroidal_state(robot, q, v)
+    phases = []
+    for body in [0.0] * 30 + list(np.linspace(0.0, 3.0, 30)):   # a stall, then the body runs ahead
+        excursion = SimpleNamespace(vector=np.array([0.0, body, 0.0]),
+                                    rotation=pin.exp3(np.array([0.0, body, 0.0])))
+        behavior.targets(None, centroidal, excursion)
+        phases.append((body, behavior.reference_phase))
+    bodies, refs = np.array(phases).T
+    assert np.all(np.abs(refs - bodies) <= 0.4 + 1e-12)
+    assert refs[10] == pytest.approx(0.3)          # 0.03 rad per tick from 0 while within the lead
+    assert refs[29] == pytest.approx(0.4)          # held at the lead while the body stalls
+    assert refs[-1] == pytest.approx(3.0 - 0.4)    # dragged by a body running ahead at 10 rad/s
+    with pytest.raises(Exception, match='selection'):
+        ForwardRollBehavior(robot, dict(config, selection='phse'), path)

@@ -6,6 +6,11 @@ axis (AV) and a matching CM velocity, held for the whole behavior; the out-of-pl
 the roll axis itself is zero. Style comes from the reference motion: the blend tracker (Eq. 7)
 follows poses selected phase-locked from the character's excursion about the roll axis, so the
 character's own progress advances the reference. The supervisor picks the contacts (never the head).
+
+Besides the paper's two selections (phase-locked, time playback), `selection: clock` runs a
+reference phase at the target AV and keeps it within `phase_lead` of the body's excursion: a
+stalled body gets the poses up to `phase_lead` ahead of it (phase lock never leads), a body running
+ahead drags the reference along (time playback would fall behind without bound).
 """
 import numpy as np
 import pinocchio as pin
@@ -13,8 +18,10 @@ import pinocchio as pin
 from rotation_control.behaviors.qp_behavior import QpBehavior
 from rotation_control.control.reference_motion import ReferenceMotion
 from rotation_control.control.targets import Targets
+from rotation_control.errors import ConfigError
 
 ROLL_AXIS = 1  # world y: a forward roll turns about the lateral axis
+SELECTIONS = ('phase', 'time', 'clock')   # how the blend poses' reference time is chosen
 
 
 class ForwardRollBehavior(QpBehavior):
@@ -29,6 +36,16 @@ class ForwardRollBehavior(QpBehavior):
         self.speed = float(config.get('linear_velocity', 0.3))
         self.window = float(config.get('blend_window', 0.1))
         self.selection = config.get('selection', 'phase')
+        if self.selection not in SELECTIONS:
+            raise ConfigError(f"{config_file}: forward_roll selection {self.selection!r} is not one "
+                              f"of {', '.join(SELECTIONS)}: phase locks the reference to the body's "
+                              'excursion, time plays it back, clock runs it at the target angular '
+                              'velocity within phase_lead of the body')
+        # `clock` selection: the reference phase advances at omega_hat and is kept within
+        # `phase_lead` [rad] of the body's excursion, so a lagging body gets poses ahead of it
+        # (up to the lead) and a body running ahead pulls the reference with it.
+        self.phase_lead = float(config.get('phase_lead', 0.5))
+        self.reference_phase = None
         # Eq. 4's reference excursion about the roll axis, phi_hat = sum of omega_hat h, held at
         # most `excursion_lead` [rad] ahead of or behind the body's; None: phi_hat = phi
         # (no roll-axis excursion error, the AV term alone).
@@ -41,8 +58,12 @@ class ForwardRollBehavior(QpBehavior):
         self._all = [k for k, c in enumerate(robot.contacts) if not c.is_head]
 
     def initial_state(self):
-        """The motion's first pose, on the feet, at rest."""
+        """The motion's first pose, at rest on the ground, the base turned about the roll axis by
+        the motion's `initial_pitch` [rad] (0 if not given)."""
         q = self.robot.configuration(self.motion.pose(self.motion.times[0]))
+        axis = np.zeros(3)
+        axis[ROLL_AXIS] = 1.0
+        q[3:7] = pin.Quaternion(pin.exp3(axis * self.motion.initial_pitch)).coeffs()
         q[2] -= self.robot.lowest_point(q)[2]
         return q, np.zeros(self.robot.nv)
 
@@ -51,6 +72,10 @@ class ForwardRollBehavior(QpBehavior):
         roll = excursion.vector[ROLL_AXIS]
         if self.selection == 'phase':
             self.reference_time = self.motion.time_at_phase(roll)
+        elif self.selection == 'clock':
+            ref = roll if self.reference_phase is None else self.reference_phase + self.omega * self.dt
+            self.reference_phase = min(max(ref, roll - self.phase_lead), roll + self.phase_lead)
+            self.reference_time = self.motion.time_at_phase(self.reference_phase)
         else:
             self.reference_time = self.time
         self.time += self.dt

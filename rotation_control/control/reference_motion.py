@@ -32,7 +32,8 @@ class ReferenceMotion:
         periodic: wrap time and phase (a cycle of a roll).
     """
 
-    def __init__(self, robot, keyframes, periodic=True, name='<motion>', release=()):
+    def __init__(self, robot, keyframes, periodic=True, name='<motion>', release=(),
+                 initial_pitch=0.0):
         if len(keyframes) < 2:
             raise ConfigError(f'{name}: a reference motion needs at least 2 keyframes')
         frames = sorted(keyframes, key=lambda k: float(k['t']))
@@ -42,6 +43,7 @@ class ReferenceMotion:
         self.phases = (np.array([float(k['phase']) for k in frames])
                        if all('phase' in k for k in frames) else None)
         self.periodic = periodic
+        self.initial_pitch = float(initial_pitch)   # rad: the base's start rotation about the axis
         self.period = float(self.times[-1] - self.times[0])
         self._times = self.times.tolist()             # for bisect on Python floats
         self._steps = np.diff(self.poses, axis=0)      # r(t_{i+1}) - r(t_i)
@@ -60,7 +62,7 @@ class ReferenceMotion:
         """Load ``config/motions/<name>.yaml`` (or a path)."""
         data, path = load_yaml(name if name.endswith('.yaml') else f'motions/{name}.yaml')
         return cls(robot, require(data, 'keyframes', path), bool(data.get('periodic', True)),
-                   str(path), data.get('release', ()))
+                   str(path), data.get('release', ()), data.get('initial_pitch', 0.0))
 
     def _wrap_time(self, t):
         first, last = self._times[0], self._times[-1]
