@@ -1,0 +1,101 @@
+"""The whole-body excursion of a keyframed motion, from the model (Section IV, Eq. 1; Section VIII-A).
+
+A phase-locked or clock-driven roll needs each keyframe's excursion about the roll axis, φ_r.
+Written by hand it holds for one robot only; here it is integrated from the robot's own centroidal
+momentum along the motion: with the base turning about `axis` and the joints moving linearly
+between keyframes, ω = Ic⁻¹ H (H from `pin.ccrba`, about the CM, so the base's translation does
+not enter), and φ_r(s) = ∫ ω·axis ds over the interpolation parameter s (Eq. 1's excursion of
+the kinematic motion; time cancels out). A keyframe's base rotation may also be solved for: the
+rotation about `axis` at which two named contacts touch the ground together.
+"""
+import numpy as np
+import pinocchio as pin
+
+from rotation_control.errors import ConfigError
+
+
+def _configuration(robot, joints, angle, axis):
+    q = robot.configuration(joints)
+    q[3:7] = pin.Quaternion(pin.exp3(np.asarray(axis, float) * angle)).coeffs()
+    q[2] -= robot.lowest_point(q)[2]
+    return q
+
+
+def segment_excursion(robot, angles, poses, axis=(0.0, 1.0, 0.0), samples=40):
+    """Excursion about `axis` [rad] from keyframe k to k+1, for each of the K-1 segments.
+
+    Args:
+        robot: the robot model.
+        angles: base rotation about `axis` at each keyframe [rad], shape (K,).
+        poses: joint angles at each keyframe [rad], shape (K, na).
+        axis: the rotation axis in the world (unit), default world y.
+        samples: midpoint-rule samples per segment.
+
+    Returns:
+        np.ndarray (K-1,): the whole-body excursion of each segment [rad].
+    """
+    axis = np.asarray(axis, float)
+    model, data = robot.model, robot.data
+    out = []
+    for (a0, a1), (j0, j1) in zip(zip(angles[:-1], angles[1:]), zip(poses[:-1], poses[1:])):
+        total = 0.0
+        for s in (np.arange(samples) + 0.5) / samples:
+            q = _configuration(robot, j0 + s * (j1 - j0), a0 + s * (a1 - a0), axis)
+            v = np.zeros(model.nv)
+            v[3:6] = axis * (a1 - a0)   # body-frame rate: the base turns about the world axis
+            v[6:] = j1 - j0             # (per unit s; the axis is fixed by this rotation)
+            pin.ccrba(model, data, q, v)
+            omega = np.linalg.solve(data.Ig.inertia, data.hg.angular)
+            total += float(omega @ axis) / samples
+        out.append(total)
+    return np.array(out)
+
+
+def keyframe_phases(robot, angles, poses, axis=(0.0, 1.0, 0.0), cycle=None):
+    """Each keyframe's excursion φ_r from the first [rad], shape (K,); scaled so the last is
+    `cycle` when given (2π for one cycle of a periodic roll)."""
+    phases = np.concatenate([[0.0], np.cumsum(segment_excursion(robot, angles, poses, axis))])
+    if cycle is not None:
+        if phases[-1] <= 0:
+            raise ConfigError('the motion does not turn forward about the axis (excursion '
+                              f'{phases[-1]:.3f} rad): no phases to scale to {cycle}')
+        phases *= cycle / phases[-1]
+    return phases
+
+
+def touching_angle(robot, joints, contacts, bounds, axis=(0.0, 1.0, 0.0), grid=200):
+    """Base rotation about `axis` in `bounds` [rad] at which the two named contacts touch the
+    ground together (both lowest), by bisection on their height difference.
+
+    Raises:
+        ConfigError: no such rotation in `bounds`.
+    """
+    ks = [robot.contact_index(c) for c in contacts]
+    model, data = robot.model, robot.data
+
+    def heights(angle):
+        q = _configuration(robot, joints, angle, axis)
+        pin.forwardKinematics(model, data, q)
+        return [robot.contacts[k].lowest_point(data.oMi[robot.contacts[k].joint_id])[2] for k in ks]
+
+    def gap(angle):
+        z = heights(angle)
+        return z[0] - z[1]
+
+    xs = np.linspace(bounds[0], bounds[1], grid)
+    gs = [gap(x) for x in xs]
+    for a, b, ga, gb in zip(xs[:-1], xs[1:], gs[:-1], gs[1:]):
+        if ga * gb > 0:
+            continue
+        for _ in range(50):
+            mid = 0.5 * (a + b)
+            gm = gap(mid)
+            if ga * gm <= 0:
+                b = mid
+            else:
+                a, ga = mid, gm
+        angle = 0.5 * (a + b)
+        if max(heights(angle)) < 1e-4:
+            return angle
+    raise ConfigError(f'no base rotation in [{bounds[0]}, {bounds[1]}] rad puts '
+                      f'{" and ".join(contacts)} on the ground together')
