@@ -150,3 +150,33 @@ def test_clock_selection_runs_at_the_target_and_stays_within_the_lead_of_the_bod
     assert refs[-1] == pytest.approx(3.0 - 0.4)    # dragged by a body running ahead at 10 rad/s
     with pytest.raises(Exception, match='selection'):
         ForwardRollBehavior(robot, dict(config, selection='phse'), path)
+
+
+def test_a_motion_with_cm_heights_gives_eq3_a_height_target(robot, tmp_path):
+    """Keyframes with `com_height` [m]: Eq. 3's c_hat_z is the reference's height at the blend
+    poses' reference time (linear between keyframes), x follows the body, y is held."""
+    import yaml
+    from types import SimpleNamespace
+    import pinocchio as pin
+    from rotation_control.behaviors.forward_roll import ForwardRollBehavior
+    from rotation_control.config_files import load_yaml
+    from rotation_control.indices.centroidal import centroidal_state
+    motion = {'periodic': True, 'keyframes': [
+        {'t': 0.0, 'phase': 0.0, 'com_height': 0.10, 'pose': {}},
+        {'t': 1.0, 'phase': 3.0, 'com_height': 0.20, 'pose': {}},
+        {'t': 2.0, 'phase': 2 * np.pi, 'com_height': 0.10, 'pose': {}}]}
+    path = tmp_path / 'motion.yaml'
+    path.write_text(yaml.safe_dump(motion))
+    configs, config_path = load_yaml('behaviors.yaml')
+    behavior = ForwardRollBehavior(robot, dict(configs['forward_roll'], motion=str(path)), config_path)
+    q, v = behavior.initial_state()
+    centroidal = centroidal_state(robot, q, v)
+    for phase, height in [(0.0, 0.10), (1.5, 0.15), (3.0, 0.20)]:
+        excursion = SimpleNamespace(vector=np.array([0.0, phase, 0.0]),
+                                    rotation=pin.exp3(np.array([0.0, phase, 0.0])))
+        targets = behavior.targets(None, centroidal, excursion)
+        assert targets.com[2] == pytest.approx(height)
+        assert targets.com[0] == pytest.approx(centroidal.com[0])
+        assert targets.com[1] == pytest.approx(centroidal.com[1])
+    behavior = ForwardRollBehavior(robot, configs['forward_roll'], config_path)   # no heights
+    assert behavior.targets(None, centroidal, excursion).com is None

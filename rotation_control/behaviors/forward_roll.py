@@ -46,6 +46,7 @@ class ForwardRollBehavior(QpBehavior):
         # (up to the lead) and a body running ahead pulls the reference with it.
         self.phase_lead = float(config.get('phase_lead', 0.5))
         self.reference_phase = None
+        self.com_y = None
         # Eq. 4's reference excursion about the roll axis, phi_hat = sum of omega_hat h, held at
         # most `excursion_lead` [rad] ahead of or behind the body's; None: phi_hat = phi
         # (no roll-axis excursion error, the AV term alone).
@@ -89,7 +90,14 @@ class ForwardRollBehavior(QpBehavior):
             target_roll = self.phi_hat
         released = self.motion.released(roll)
         candidates = [k for k in self._all if k not in released] if released else None
-        return Targets(contact_candidates=candidates, com_velocity=np.array([self.speed, 0.0, 0.0]),
+        height = self.motion.com_height(self.reference_time)
+        com = None
+        if height is not None:   # Eq. 3's c_hat: the reference's CM height (x, y: gains 0 or held)
+            if self.com_y is None:
+                self.com_y = float(centroidal.com[1])
+            com = np.array([centroidal.com[0], self.com_y, height])
+        return Targets(contact_candidates=candidates, com=com,
+                       com_velocity=np.array([self.speed, 0.0, 0.0]),
                        excursion=pin.exp3(axis * target_roll), angular_velocity=axis * self.omega,
                        blend=self.motion.blend_poses(self.reference_time, self.window))
 

@@ -40,6 +40,9 @@ class ReferenceMotion:
         self.name = name
         self.times = np.array([float(k['t']) for k in frames])
         self.poses = np.array([robot.joint_vector(k.get('pose', {})) for k in frames])
+        # CM height above the ground at each keyframe [m] (optional; Eq. 3's c_hat_z)
+        self.com_heights = (np.array([float(k['com_height']) for k in frames])
+                            if all('com_height' in k for k in frames) else None)
         self.phases = (np.array([float(k['phase']) for k in frames])
                        if all('phase' in k for k in frames) else None)
         self.periodic = periodic
@@ -78,6 +81,12 @@ class ReferenceMotion:
         t0, t1 = times[i], times[i + 1]
         s = min(max((t - t0) / (t1 - t0), 0.0), 1.0)
         return self.poses[i] + s * self._steps[i]
+
+    def com_height(self, t):
+        """The reference CM height at t [m] (None if the keyframes give none)."""
+        if self.com_heights is None:
+            return None
+        return float(np.interp(self._wrap_time(t), self.times, self.com_heights))
 
     def time_at_phase(self, phase):
         """t_r at which the reference excursion equals `phase` [rad] (mod the cycle if periodic)."""
