@@ -64,3 +64,26 @@ def test_scaling_to_a_cycle_and_refusing_a_motion_that_turns_back(robot):
     assert phases[1] == pytest.approx(2 * np.pi / 3)
     with pytest.raises(Exception, match='does not turn forward'):
         keyframe_phases(robot, np.array([0.0, -1.0]), np.array([pose] * 2), cycle=2 * np.pi)
+
+
+def test_the_committed_low_roll_is_what_its_keys_give(robot):
+    """config/motions/low_roll.yaml is written from low_roll_keys.yaml: regenerating it from the
+    keys gives the same motion (to the file's 4 decimals), and it loads as a reference motion
+    whose phases increase over one cycle of 2π with the CM height of each frame."""
+    import yaml
+    from rotation_control.config_files import load_yaml
+    from rotation_control.control.motion_phases import motion_from_keys
+    from rotation_control.control.reference_motion import ReferenceMotion
+    keys, _ = load_yaml('motions/low_roll_keys.yaml')
+    committed, _ = load_yaml('motions/low_roll.yaml')
+    fresh = yaml.safe_load(yaml.safe_dump(motion_from_keys(robot, keys, 3.5)))
+    assert fresh['initial_pitch'] == pytest.approx(committed['initial_pitch'], abs=2e-4)
+    assert len(fresh['keyframes']) == len(committed['keyframes'])
+    for a, b in zip(fresh['keyframes'], committed['keyframes']):
+        for field in ('t', 'phase', 'com_height'):
+            assert a[field] == pytest.approx(b[field], abs=2e-4)
+        assert a['pose'] == pytest.approx(b['pose'], abs=2e-4)
+    motion = ReferenceMotion.load(robot, 'low_roll')
+    assert motion.phases[-1] == pytest.approx(2 * np.pi, abs=1e-3)
+    assert np.all(np.diff(motion.phases) > 0)
+    assert motion.com_height(0.0) == pytest.approx(committed['keyframes'][0]['com_height'])

@@ -99,3 +99,47 @@ def touching_angle(robot, joints, contacts, bounds, axis=(0.0, 1.0, 0.0), grid=2
             return angle
     raise ConfigError(f'no base rotation in [{bounds[0]}, {bounds[1]}] rad puts '
                       f'{" and ".join(contacts)} on the ground together')
+
+
+def motion_from_keys(robot, spec, angular_velocity, subdivisions=4, axis=(0.0, 1.0, 0.0)):
+    """A periodic reference motion (the mapping of a ``config/motions/*.yaml`` file) from keys
+    given by contact events.
+
+    Args:
+        robot: the robot model.
+        spec: ``{'keyframes': [{'name', 'pose': {joint: rad}, 'touch': [contact, contact],
+            'range': [lo, hi]}, ...]}``: each key's base rotation about `axis` is the one in
+            ``range`` [rad] at which the two ``touch`` contacts rest on the ground together
+            (:func:`touching_angle`); the last key closes the cycle (the first pose again).
+        angular_velocity: the roll's target AV [rad/s]: each frame's time is φ_r / AV.
+        subdivisions: frames per key interval (poses interpolated linearly, as the motion is),
+            so that each frame's CM height (``com_height``, Eq. 3's target) follows the path.
+        axis: the roll axis in the world.
+
+    Returns:
+        dict with ``initial_pitch`` (the first key's base rotation), ``periodic``, ``keyframes``
+        (``t`` [s], ``phase`` [rad] scaled to 2π per cycle, ``com_height`` [m], ``pose``).
+    """
+    angles, poses = [], []
+    for key in spec['keyframes']:
+        joints = robot.joint_vector(key['pose'])
+        angles.append(touching_angle(robot, joints, key['touch'], key['range'], axis))
+        poses.append(joints)
+    dense_angles, dense_poses = [], []
+    for k in range(len(angles) - 1):
+        for s in np.arange(subdivisions) / subdivisions:
+            dense_angles.append(angles[k] + s * (angles[k + 1] - angles[k]))
+            dense_poses.append(poses[k] + s * (poses[k + 1] - poses[k]))
+    dense_angles.append(angles[-1])
+    dense_poses.append(poses[-1])
+    dense_angles, dense_poses = np.array(dense_angles), np.array(dense_poses)
+    phases = keyframe_phases(robot, dense_angles, dense_poses, axis, cycle=2 * np.pi)
+    frames = []
+    for angle, joints, phase in zip(dense_angles, dense_poses, phases):
+        q = _configuration(robot, joints, angle, axis)
+        height = float(pin.centerOfMass(robot.model, robot.data, q)[2])
+        frames.append({'t': round(float(phase) / angular_velocity, 4), 'phase': round(float(phase), 4),
+                       'com_height': round(height, 4),
+                       'pose': {name: round(float(x), 4)
+                                for name, x in zip(robot.joint_names, joints) if abs(x) > 1e-9}})
+    return {'initial_pitch': round(float(angles[0]), 4), 'periodic': True, 'keyframes': frames}
