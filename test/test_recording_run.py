@@ -14,7 +14,9 @@ import numpy as np
 import pytest
 import yaml
 
-from recording_support import check_against_log, check_layout, read_all, stamp_ns
+from recording_support import (PER_TICK_TOPICS, check_against_log, check_decisions,
+                               check_foxglove_layout, check_issue_topics, check_layout, read_all,
+                               stamp_ns, status_values)
 from rotation_control.runlog import load_run
 
 DURATION = 3.0   # s of the forward roll: push-off, hands down and the first rotation
@@ -47,6 +49,7 @@ def test_forward_roll_recording_is_rosbag2_layout_and_decodes(roll):
     assert all(t.startswith('/contact_forces/') for t, ty in types.items()
                if ty == 'geometry_msgs/msg/WrenchStamped')
     assert set(layout) == set(types)
+    check_issue_topics(messages, types)   # every topic issue 23 lists (no planner in `run`)
     urdf = messages['/robot_description']
     assert len(urdf) == 1 and urdf[0][1].data == str(log['urdf'])
 
@@ -57,10 +60,7 @@ def test_forward_roll_recording_counts_and_rates_match_ticks(roll):
     n = len(log['t'])
     dt = log['meta']['control_dt']
     assert n == int(round(DURATION / dt))
-    per_tick = ['/clock', '/joint_states', '/tf', '/odom', '/contact_markers', '/active_contacts',
-                '/contact_supervisor/decisions', '/wbc_controller/qp_status',
-                '/rotation_targets/excursion', '/rotation_targets/angular_velocity']
-    for topic in per_tick:
+    for topic in PER_TICK_TOPICS + ['/clock', '/odom']:
         msgs = messages[topic]
         assert len(msgs) == n, topic
         times = np.array([t for t, _ in msgs])
@@ -160,18 +160,42 @@ def test_sigkilled_run_reads_back_to_its_last_flushed_chunk(tmp_path):
     assert len(messages['/robot_description']) == 1
 
 
-def test_foxglove_layout_is_current_and_reads_recorded_topics(roll):
-    import json
+def test_forward_roll_recording_has_the_supervisor_decisions(roll):
+    """Per tick: kept = the log's active set, each geometry's decision agrees with its pass-1
+    force and torque against the thresholds, and the QP status names each pass's solver status."""
+    mcap, log = roll
+    messages, _ = read_all(mcap)
+    names = [str(x) for x in log['contact_names']]
+    counts = check_decisions(messages, names)
+    assert counts['kept'] == int((log['contact_active'] > 0.5).sum())
+    assert counts['not offered'] > 0   # the head's geometry, and whatever is off the ground
+    decisions = [status_values(m) for _, m in messages['/contact_supervisor/decisions']]
+    from rotation_control.model import RobotModel
+    robot = RobotModel.load('humanoid')
+    heads = [c.name for c in robot.contacts if c.is_head]
+    assert heads and all(d[h].startswith('not offered: head') for d in decisions for h in heads)
+    for k, row in enumerate(log['contact_active']):   # kept ones pushed in pass 2 as well
+        kept = [names[i] for i in np.flatnonzero(row > 0.5)]
+        assert all(decisions[k][n].startswith('kept') for n in kept)
+    status = [status_values(m) for _, m in messages['/wbc_controller/qp_status']]
+    assert all(s['pass1_status'] and s['pass2_status'] and int(s['pass1_iterations']) >= 0
+               for s, ok in zip(status, log['qp_ok']) if ok > 0.5)
+    stamps = [int(s['stamp_ns']) for s in status]
+    assert stamps == np.round(log['t'] * 1e9).astype(np.int64).tolist()
 
+
+def test_foxglove_layout_is_current_and_reads_recorded_topics(roll):
     from rotation_control.recording import layout
     from rotation_control.resources import share_dir
     committed = (share_dir() / layout.LAYOUT_FILE).read_text()
     assert committed == layout.text(), 'regenerate: python -m rotation_control.recording.layout'
     used = layout.topics_used(json.loads(committed))
     assert {'/robot_description', '/contact_markers', '/rotation_indices/excursion',
-            '/rotation_targets/excursion', '/active_contacts'} <= used
-    _, types = read_all(roll[0])
+            '/rotation_targets/excursion', '/contact_supervisor/decisions',
+            '/wbc_controller/qp_status'} <= used
+    messages, types = read_all(roll[0])
     assert used <= set(types), used - set(types)
+    check_foxglove_layout(json.loads(committed), messages, types)
 
 
 def test_report_reads_the_recording_as_the_log(roll, robot):

@@ -33,18 +33,31 @@ class QpBehavior:
         """Per-tick values for the run log: active contacts, QP status, targets tracked."""
         active = np.zeros(len(self.robot.contacts), dtype=float)
         active[self.last.active] = 1.0
-        t = self._targets
         centroidal, phi, rotation = self._indices
-        omega_target = centroidal.angular_velocity if t.angular_velocity is None else t.angular_velocity
-        # The excursion the spring of Eq. 4 pulls toward, as a vector: phi + D(phi_hat, phi).
-        phi_target = phi if t.excursion is None else phi + excursion_distance(t.excursion, rotation)
-        return {
-            'contact_active': active,
-            'qp_ok': float(self.last.ok),
-            'gamma': self.last.gamma,
-            'omega_target': omega_target,
-            'H_target': centroidal.inertia @ omega_target,
-            'phi_target': phi_target,
-            'com_velocity_target': (centroidal.com_velocity if t.com_velocity is None
-                                    else t.com_velocity),
-        }
+        return {'contact_active': active, 'qp_ok': float(self.last.ok), 'gamma': self.last.gamma,
+                **tracked_targets(self._targets, centroidal, phi, rotation)}
+
+
+def tracked_targets(targets, centroidal, phi, rotation):
+    """The targets a QP behavior tracks, as the rotation indices they steer (Eqs. 4-6).
+
+    Args:
+        targets: the tick's :class:`rotation_control.control.targets.Targets`.
+        centroidal: the tick's centroidal state (inertia [kg m^2], velocities).
+        phi: the excursion vector [rad], shape (3,); rotation: its orientation, shape (3, 3).
+    Returns:
+        {'omega_target' [rad/s], 'H_target' [kg m^2/s], 'phi_target' [rad],
+        'com_velocity_target' [m/s]}, each shape (3,). A target the behavior leaves free is the
+        present value.
+    """
+    t = targets
+    omega_target = centroidal.angular_velocity if t.angular_velocity is None else t.angular_velocity
+    # The excursion the spring of Eq. 4 pulls toward, as a vector: phi + D(phi_hat, phi).
+    phi_target = phi if t.excursion is None else phi + excursion_distance(t.excursion, rotation)
+    return {
+        'omega_target': omega_target,
+        'H_target': centroidal.inertia @ omega_target,
+        'phi_target': phi_target,
+        'com_velocity_target': (centroidal.com_velocity if t.com_velocity is None
+                                else t.com_velocity),
+    }

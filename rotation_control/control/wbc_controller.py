@@ -176,6 +176,9 @@ class WholeBodyController:
         self.clipped_targets = 0   # torque-consistent targets cut back by a joint limit
         self.assembler = TorqueFreeAssembler(self.objectives)
         self.failures = 0
+        # (ctx, pass-1 solution, its point forces or None, kept) of this tick's first pass, or
+        # None: what control/supervisor_decisions.py explains
+        self.last_first_pass = None
         self.timing = None   # a dict to fill with time per stage [s] (rotation-control bench wbc)
         self._warm_up()
 
@@ -275,11 +278,13 @@ class WholeBodyController:
         ctx = self.context(q, v, centroidal, excursion_rotation, targets)
         problem, first = self.solve(ctx)
         if not first.found:
+            self.last_first_pass = (ctx, first, None, [])   # for supervisor_decisions
             return ctx, problem, first, []
         t0 = time.perf_counter()
         forces = self.point_forces_world(ctx, first.x)
         active = self.supervisor.select(ctx.points, forces, centroidal.com)
         self._lap('select', t0)
+        self.last_first_pass = (ctx, first, forces, active)
         return ctx, problem, first, active
 
     def compute(self, q, v, centroidal, excursion_rotation, targets, active=None):
@@ -288,6 +293,7 @@ class WholeBodyController:
         With ``active=None`` both supervisor passes run here; given `active` (geometry indices
         chosen by a supervisor elsewhere, e.g. the contact_supervisor node) only the second runs.
         """
+        self.last_first_pass = None
         if not np.isfinite(np.sum(q) + np.sum(v)):   # a NaN or inf anywhere sums to one
             return self._fallback(np.nan_to_num(v), None, [], 'non-finite state', q)
         if active is None:

@@ -45,6 +45,8 @@ class BehaviorStep:
         self.gains = self.qp.servo_gains if self.qp is not None else _default_gains(self.robot)
         self._heights = None
         self._first = None           # (inputs, ctx, problem, solution) of the last pass 1
+        self.decisions = None        # the last active_contacts' supervisor_decisions.Decisions
+        self._tracked = None         # (targets, centroidal, excursion) of the last command
 
     def active_contacts(self, state, centroidal, excursion, touch_height=None):
         """Names of the contacts the controller may use this tick.
@@ -52,13 +54,37 @@ class BehaviorStep:
         `touch_height` overrides the step's for behaviors without a QP.
         """
         if self.qp is None:
-            return self._touching(state.q, self.touch_height if touch_height is None
-                                  else float(touch_height))
+            height = self.touch_height if touch_height is None else float(touch_height)
+            touching = self._touching(state.q, height)
+            self.decisions = (self.robot, touching, height)
+            return touching
         targets = self.behavior.targets(state, centroidal, excursion)
         ctx, problem, first, active = self.qp.first_pass(state.q, state.v, centroidal,
                                                          excursion.rotation, targets)
+        self.decisions = self.qp
         self._first = (_inputs(state, excursion), ctx, problem, first)
         return [self.names[k] for k in active]
+
+    def last_decisions(self):
+        """The supervisor's decisions with their reasons of the last :meth:`active_contacts`
+        (a :class:`rotation_control.control.supervisor_decisions.Decisions`), or None. Built
+        when asked (only when someone listens)."""
+        from rotation_control.control import supervisor_decisions as sd
+        if self.decisions is None:
+            return None
+        if self.qp is None:
+            return sd.from_touching(*self.decisions)
+        return sd.from_controller(self.qp)
+
+    def tracked_targets(self):
+        """The last command's targets as the indices they steer (``phi_target`` [rad],
+        ``H_target`` [kg m^2/s], ``omega_target`` [rad/s], ``com_velocity_target`` [m/s], each
+        shape (3,); qp_behavior.tracked_targets), or None for behaviors without a QP."""
+        if self._tracked is None:
+            return None
+        from rotation_control.behaviors.qp_behavior import tracked_targets
+        targets, centroidal, excursion = self._tracked
+        return tracked_targets(targets, centroidal, excursion.vector, excursion.rotation)
 
     def command(self, state, centroidal, excursion, active):
         """Joint torques [N m], shape (na,), using only the contacts named in `active`.
@@ -80,9 +106,11 @@ class BehaviorStep:
                 and _same_inputs(first[0], _inputs(state, excursion))):
             _, ctx, problem, solution = first
             self.reused_first_pass += 1
+            self._tracked = (ctx.targets, centroidal, excursion)
             out = self.qp.second_pass(ctx, keep, problem, solution)
         else:
             targets = self.behavior.targets(state, centroidal, excursion)
+            self._tracked = (targets, centroidal, excursion)
             out = self.qp.compute(state.q, state.v, centroidal, excursion.rotation, targets,
                                   active=keep)
         self.last_ok = out.ok

@@ -3,9 +3,15 @@
 Section VI's first pass (see :class:`rotation_control.nodes.behavior_steps.BehaviorStep`), from
 ``/joint_states``, ``/odom`` and the excursion of the same tick. The set is a std_msgs/String of
 JSON ``{"stamp_ns": ..., "active": [names], "candidates": [names]}``.
+
+The decisions behind it go on ``~/decisions`` (diagnostic_msgs/DiagnosticStatus, only while
+someone subscribes): per geometry kept, dropped or not offered, and why (the pass-1 force and
+torque against the thresholds; :mod:`rotation_control.control.supervisor_decisions`,
+:func:`rotation_control.recording.run_topics.decisions_status`).
 """
 import sys
 
+from diagnostic_msgs.msg import DiagnosticStatus
 from rclpy.node import Node
 from std_msgs.msg import String
 
@@ -35,6 +41,8 @@ class ContactSupervisorNode(Node):
         self.candidates = [c.name for c in self.robot.contacts if not c.is_head]
         self.pub = self.create_publisher(String, '/active_contacts', qos.STATE,
                                          event_callbacks=qos.quiet_publisher())
+        self.decisions_pub = self.create_publisher(DiagnosticStatus, '~/decisions', qos.STATE,
+                                                   event_callbacks=qos.quiet_publisher())
         self.last = None
         subscribe_tick(self, self._on_tick, lambda ns: self.last and self.pub.publish(self.last),
                        lazy_centroidal=self.step.qp is None)
@@ -43,6 +51,11 @@ class ContactSupervisorNode(Node):
         active = self.step.active_contacts(state, centroidal, excursion, self.p('touch_height'))
         self.last = cv.contact_set(ns, active, self.candidates)
         self.pub.publish(self.last)
+        qos.publish_if_heard(self.decisions_pub, lambda: self._decisions(ns))
+
+    def _decisions(self, ns):
+        from rotation_control.recording.run_topics import decisions_status
+        return cv.diagnostic_status(decisions_status(ns, self.step.last_decisions()))
 
 
 def behavior_step(node):

@@ -156,6 +156,16 @@ def quaternion_stamped(ns, quat_xyzw, frame_id='odom'):
     return msg
 
 
+def diagnostic_status(fields):
+    """diagnostic_msgs/DiagnosticStatus of a dict of its fields (``level`` an int 0-3, ``values``
+    a list of ``{'key', 'value'}``), as run_topics.qp_status and decisions_status build them."""
+    from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+    return DiagnosticStatus(level=bytes([int(fields['level'])]), name=fields['name'],
+                            message=fields['message'], hardware_id=fields['hardware_id'],
+                            values=[KeyValue(key=kv['key'], value=kv['value'])
+                                    for kv in fields['values']])
+
+
 def vector(msg):
     """numpy (3,) of a Vector3Stamped."""
     return np.array([msg.vector.x, msg.vector.y, msg.vector.z])

@@ -9,7 +9,11 @@ control/servo_targets.py), and whose stamp is the tick's, so the hardware applie
 that tick.
 
 Each tick's QP status goes on ``~/qp_status`` (diagnostic_msgs/DiagnosticStatus: OK, or ERROR
-when the QP failed and joint damping was commanded; only while someone subscribes).
+when the QP failed and joint damping was commanded; each pass's solver status and iterations;
+:func:`rotation_control.recording.run_topics.qp_status`), and a QP behavior's targets, as the
+rotation indices they steer, on ``/rotation_targets/{excursion,angular_momentum,angular_velocity,
+com_velocity}`` (geometry_msgs/Vector3Stamped in ``odom_frame``, the tick's stamp); both only
+while someone subscribes (a recorder, a live view).
 
 The gains go out latched on ``/joint_command_gains``, a sensor_msgs/JointState used as a named
 per-joint array: ``position`` = stiffness kp [N m/rad], ``velocity`` = damping kd [N m s/rad],
@@ -17,7 +21,8 @@ per-joint array: ``position`` = stiffness kp [N m/rad], ``velocity`` = damping k
 """
 import sys
 
-from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticStatus
+from geometry_msgs.msg import Vector3Stamped
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
@@ -33,6 +38,7 @@ PARAMETERS = {
     'control_rate': (60.0, 'control rate [Hz] (the QP time step)'),
     'sim': ('', "simulator the robot is in (mujoco | lcp; '' on a robot): picks the "
             "behavior's by_sim settings"),
+    'odom_frame': ('odom', 'world frame id (REP-105) of /rotation_targets/*'),
 }
 
 
@@ -49,6 +55,11 @@ class WbcControllerNode(Node):
         self.gains_pub = self.create_publisher(JointState, '/joint_command_gains', qos.LATCHED)
         self.status_pub = self.create_publisher(DiagnosticStatus, '~/qp_status', qos.STATE,
                                                 event_callbacks=qos.quiet_publisher())
+        from rotation_control.recording.run_topics import TARGETS
+        self.target_pubs = {
+            field: self.create_publisher(Vector3Stamped, f'/rotation_targets/{key}', qos.STATE,
+                                         event_callbacks=qos.quiet_publisher())
+            for key, field in TARGETS.items()}
         gains = self.step.gains
         self.gains_pub.publish(cv.joint_state(self.get_clock().now().nanoseconds,
                                               self.robot.joint_names, gains.kp, gains.kd))
@@ -71,18 +82,19 @@ class WbcControllerNode(Node):
         self.last = cv.joint_state(ns, self.robot.joint_names, position, velocity, tau)
         self.pub.publish(self.last)
         qos.publish_if_heard(self.status_pub, lambda: self._status(ns))
+        if any(qos.subscription_count(p) for p in self.target_pubs.values()):
+            tracked = self.step.tracked_targets()
+            if tracked is not None:
+                frame = self.p('odom_frame')
+                for field, pub in self.target_pubs.items():
+                    pub.publish(cv.vector3_stamped(ns, tracked[field], frame))
 
     def _status(self, ns):
         """diagnostic_msgs/DiagnosticStatus of this tick's QP (OK, or ERROR: damping)."""
-        ok = self.step.last_ok
+        from rotation_control.recording.run_topics import qp_status
         out = getattr(self.step, 'last_output', None)
-        values = [KeyValue(key='stamp_ns', value=str(ns)), KeyValue(key='ok', value=str(ok).lower()),
-                  KeyValue(key='failures', value=str(self.failures))]
-        if out is not None:
-            values.append(KeyValue(key='gamma', value=f'{float(out.gamma):.17g}'))
-        return DiagnosticStatus(level=DiagnosticStatus.OK if ok else DiagnosticStatus.ERROR,
-                                name='wbc_controller: qp', hardware_id='',
-                                message='ok' if ok else 'QP failed: joint damping', values=values)
+        return cv.diagnostic_status(qp_status(ns, self.step.last_ok, out, self.failures,
+                                              0.0 if out is None else out.gamma))
 
 
 def main(args=None):

@@ -5,6 +5,7 @@ hook turns that tick's log entries (the very arrays the ``.npz`` gets) into ROS 
 (:class:`RunTopics`), encodes each once (CDR) and hands the bytes to every sink: an
 :class:`McapRecorder` and/or a :class:`LiveView`. Log time = the tick's simulated time.
 """
+from rotation_control.control.supervisor_decisions import from_controller
 from rotation_control.recording.mcap_writer import encoder
 from rotation_control.recording.run_topics import RunTopics
 
@@ -33,7 +34,10 @@ class RunRecording:
         t_ns = int(round(float(values['t']) * 1e9))
         messages = [] if self.started else self.topics.start(t_ns, runner.meta.get('behavior'))
         self.started = True
-        messages += self.topics.tick(values['t'], values, getattr(runner.behavior, 'last', None))
+        controller = getattr(runner.behavior, 'controller', None)
+        decisions = from_controller(controller) if controller is not None else None
+        messages += self.topics.tick(values['t'], values, getattr(runner.behavior, 'last', None),
+                                     decisions)
         for topic, message in messages:
             data = encoder(self.types[topic][0])(message)
             for sink in self.sinks:

@@ -17,7 +17,7 @@ user expects (dicts of the messages' fields, for :class:`McapRecorder` or the li
 | ``/contact_forces/<geometry>`` | geometry_msgs/WrenchStamped | each tick the geometry touches |
 | ``/contact_markers`` | visualization_msgs/MarkerArray | every tick: one arrow per touching geometry |
 | ``/active_contacts`` | std_msgs/String (JSON) | every tick of a QP behavior |
-| ``/contact_supervisor/decisions`` | std_msgs/String (JSON) | every tick of a QP behavior |
+| ``/contact_supervisor/decisions`` | diagnostic_msgs/DiagnosticStatus | every tick of a QP behavior: kept, dropped, not offered, why (:func:`decisions_status`) |
 | ``/wbc_controller/qp_status`` | diagnostic_msgs/DiagnosticStatus | every tick of a QP behavior |
 | ``/diagnostics`` | diagnostic_msgs/DiagnosticArray | once per simulated second, and at the end |
 
@@ -54,7 +54,7 @@ FIXED_TOPICS = {
     '/rotation_targets/com_velocity': ('geometry_msgs/msg/Vector3Stamped', 'state'),
     '/contact_markers': ('visualization_msgs/msg/MarkerArray', 'state'),
     '/active_contacts': ('std_msgs/msg/String', 'state'),
-    '/contact_supervisor/decisions': ('std_msgs/msg/String', 'state'),
+    '/contact_supervisor/decisions': ('diagnostic_msgs/msg/DiagnosticStatus', 'state'),
     '/wbc_controller/qp_status': ('diagnostic_msgs/msg/DiagnosticStatus', 'state'),
     '/diagnostics': ('diagnostic_msgs/msg/DiagnosticArray', 'diagnostics'),
 }
@@ -155,7 +155,7 @@ class RunTopics:
             out.append(('/tf_static', {'transforms': static}))
         return out
 
-    def tick(self, t, values, behavior_output=None):
+    def tick(self, t, values, behavior_output=None, decisions=None):
         """[(topic, message)] of one tick.
 
         Args:
@@ -165,6 +165,8 @@ class RunTopics:
                 ``contact_active``, ``qp_ok``, ``gamma`` and targets).
             behavior_output: the controller's last output (``ControllerOutput``), if any, for
                 the QP status's details.
+            decisions: the supervisor's decisions of the tick
+                (:class:`rotation_control.control.supervisor_decisions.Decisions`), if any.
         """
         t_ns = int(round(float(t) * 1e9))
         q, v = np.asarray(values['q'], float), np.asarray(values['v'], float)
@@ -187,12 +189,10 @@ class RunTopics:
                         {'header': header(t_ns, self.odom), 'vector': vector(values[field])}))
         out.append(('/rotation_indices/com',
                     {'header': header(t_ns, self.odom), 'point': vector(values['com'])}))
-        for key, field in TARGETS.items():
-            if field in values:
-                out.append((f'/rotation_targets/{key}',
-                            {'header': header(t_ns, self.odom), 'vector': vector(values[field])}))
+        if all(field in values for field in TARGETS.values()):
+            out += target_messages(t_ns, self.odom, values)
         out += self.contacts(t_ns, q, values['contact_forces'], values.get('contact_active'))
-        out += self._controller(t_ns, values, behavior_output)
+        out += self._controller(t_ns, values, behavior_output, decisions)
         return out
 
     # -- contacts --------------------------------------------------------------------------------
@@ -241,34 +241,22 @@ class RunTopics:
         return out
 
     # -- controller ------------------------------------------------------------------------------
-    def _controller(self, t_ns, values, output):
+    def _controller(self, t_ns, values, output, decisions=None):
         out = []
         names = self.robot.contact_names
         self._ticks += 1
         if 'contact_active' in values:
             active = [names[k] for k, a in enumerate(values['contact_active']) if a > 0.5]
             candidates = [c.name for c in self.robot.contacts if not c.is_head]
-            touching = [names[k] for k, f in enumerate(values['contact_forces']) if np.any(f != 0)]
             out.append(('/active_contacts', {'data': json.dumps(
                 {'stamp_ns': t_ns, 'active': active, 'candidates': candidates})}))
-            passes = len(getattr(output, 'solutions', []) or [])
-            out.append(('/contact_supervisor/decisions', {'data': json.dumps({
-                'stamp_ns': t_ns, 'kept': active,
-                'touching_not_kept': [n for n in touching if n not in active],
-                'kept_not_touching': [n for n in active if n not in touching],
-                'qp_passes': passes})}))
+        if decisions is not None:
+            out.append(('/contact_supervisor/decisions', decisions_status(t_ns, decisions)))
         if 'qp_ok' in values:
             ok = bool(values['qp_ok'] > 0.5)
             self._qp_failures += 0 if ok else 1
-            kv = {'gamma': f"{float(values['gamma']):.17g}", 'ok': str(ok).lower()}
-            for i, sol in enumerate(getattr(output, 'solutions', []) or []):
-                kv[f'pass{i + 1}_status'] = str(sol.status)
-                kv[f'pass{i + 1}_iterations'] = str(sol.iterations)
-            message = 'ok' if ok else (getattr(output, 'message', '') or 'QP failed: damping')
-            out.append(('/wbc_controller/qp_status', {
-                'level': OK if ok else ERROR, 'name': 'wbc_controller: qp',
-                'message': message, 'hardware_id': '',
-                'values': [{'key': k, 'value': val} for k, val in kv.items()]}))
+            out.append(('/wbc_controller/qp_status',
+                        qp_status(t_ns, ok, output, self._qp_failures, values['gamma'])))
         t = t_ns / 1e9
         if t >= self._next_diagnostics:
             self._next_diagnostics = np.floor(t) + 1.0
@@ -284,3 +272,69 @@ class RunTopics:
             'hardware_id': 'simulation',
             'values': [{'key': 'ticks', 'value': str(self._ticks)},
                        {'key': 'qp_failures', 'value': str(self._qp_failures)}]}]}
+
+
+def target_messages(t_ns, frame_id, tracked):
+    """[(topic, geometry_msgs/Vector3Stamped)] of one tick's tracked targets on
+    ``/rotation_targets/{excursion,angular_momentum,angular_velocity,com_velocity}``.
+
+    Args:
+        t_ns: the tick's stamp [ns]; frame_id: the world frame (odom).
+        tracked: ``phi_target`` [rad], ``H_target`` [kg m^2/s], ``omega_target`` [rad/s] and
+            ``com_velocity_target`` [m/s], each shape (3,) (qp_behavior.tracked_targets).
+    """
+    return [(f'/rotation_targets/{key}', {'header': header(t_ns, frame_id),
+                                           'vector': vector(tracked[field])})
+            for key, field in TARGETS.items()]
+
+
+def qp_status(t_ns, ok, output, failures, gamma=None):
+    """diagnostic_msgs/DiagnosticStatus of one tick's QP: OK, or ERROR when it failed and joint
+    damping was commanded. Values: the tick's stamp, ok, failures so far, gamma (Eq. 7) and each
+    pass's solver status and iterations.
+
+    Args:
+        t_ns: the tick's stamp [ns]; ok: whether the QP gave the torques.
+        output: the controller's ``ControllerOutput`` of the tick, or None.
+        failures: failed ticks so far; gamma: the blend, default the output's.
+    """
+    if gamma is None:
+        gamma = getattr(output, 'gamma', float('nan'))
+    kv = {'stamp_ns': str(int(t_ns)), 'ok': str(bool(ok)).lower(), 'failures': str(int(failures)),
+          'gamma': f'{float(gamma):.17g}'}
+    for i, sol in enumerate(getattr(output, 'solutions', []) or []):
+        kv[f'pass{i + 1}_status'] = str(sol.status)
+        kv[f'pass{i + 1}_iterations'] = str(sol.iterations)
+    message = 'ok' if ok else (getattr(output, 'message', '') or 'QP failed: joint damping')
+    return {'level': OK if ok else ERROR, 'name': 'wbc_controller: qp', 'message': message,
+            'hardware_id': '', 'values': [{'key': k, 'value': v} for k, v in kv.items()]}
+
+
+def decisions_status(t_ns, decisions):
+    """diagnostic_msgs/DiagnosticStatus of the supervisor's decisions of one tick.
+
+    ``message`` is ``kept: a, b | dropped: c`` (it changes only when a set does, so a state
+    transitions plot of it is the contact timeline); level OK, WARN when an offered geometry was
+    dropped, ERROR when pass 1 failed. Values: ``stamp_ns``, ``pass1``, then per geometry
+    ``<name>`` = ``kept|dropped|not offered: <reason>``, and for those offered to a solved pass 1
+    ``<name>/force_N`` and ``<name>/torque_Nm`` (norms, about the CM).
+
+    Args:
+        t_ns: the tick's stamp [ns].
+        decisions: a :class:`rotation_control.control.supervisor_decisions.Decisions`.
+    """
+    kept, dropped = decisions.named('kept'), decisions.named('dropped')
+    failed = decisions.pass1 not in ('', 'solved')
+    kv = [('stamp_ns', str(int(t_ns))), ('pass1', decisions.pass1)]
+    if decisions.thresholds is not None:
+        kv += [('force_threshold_N', f'{decisions.thresholds[0]:.17g}'),
+               ('torque_threshold_Nm', f'{decisions.thresholds[1]:.17g}')]
+    for name, what in decisions.decision.items():
+        kv.append((name, f'{what}: {decisions.reason[name]}'))
+        if name in decisions.force:
+            kv.append((f'{name}/force_N', f'{decisions.force[name]:.17g}'))
+            kv.append((f'{name}/torque_Nm', f'{decisions.torque[name]:.17g}'))
+    return {'level': ERROR if failed else WARN if dropped else OK,
+            'name': 'contact_supervisor: decisions',
+            'message': f"kept: {', '.join(kept) or '-'} | dropped: {', '.join(dropped) or '-'}",
+            'hardware_id': '', 'values': [{'key': k, 'value': v} for k, v in kv]}
