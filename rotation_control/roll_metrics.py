@@ -86,7 +86,8 @@ def roll_report(log, robot, axis=1, joint_tolerance=0.01):
         'joint_limits_ok': bool(max(below, above) <= joint_tolerance),
         'max_effort_ratio': float((np.abs(tau) / robot.effort_limit).max()),
         'max_head_load_body_weights': float(head_load),
-        'qp_failures': int((1 - log['qp_ok']).sum()) if 'qp_ok' in log else 0,
+        # a recording may lack a tick's QP status (NaN: the last tick, cut by a stop): not counted
+        'qp_failures': int(np.nansum(1 - log['qp_ok'])) if 'qp_ok' in log else 0,
     }
 
 

@@ -11,15 +11,14 @@ import sys
 import numpy as np
 
 from recording_client import free_port, receive_topic
-from recording_support import check_layout, read_all, stamp_ns
+from recording_support import (PER_TICK_TOPICS, check_decisions, check_foxglove_layout,
+                               check_issue_topics, check_layout, read_all, stamp_ns, status_values)
 from test_graph_support import Processes, log_text, next_domain, wait_for
 
 STARTUP = 120   # s: the graph's processes importing pinocchio and MuJoCo on a busy machine
 TICK_NS = 16_666_667
-PER_TICK = ['/joint_states', '/joint_commands', '/odom', '/ground_truth/odom', '/imu/data', '/tf',
-            '/rotation_indices/excursion', '/rotation_indices/angular_momentum',
-            '/rotation_indices/com', '/active_contacts', '/wbc_controller/qp_status',
-            '/ground_truth/contacts', '/contact_markers']
+PER_TICK = PER_TICK_TOPICS + ['/joint_commands', '/odom', '/ground_truth/odom', '/imu/data',
+                              '/ground_truth/contacts']
 
 
 def test_sim_roll_records_and_serves_a_live_view(tmp_path):
@@ -29,7 +28,7 @@ def test_sim_roll_records_and_serves_a_live_view(tmp_path):
     try:
         launch = procs.start('launch', [
             sys.executable, '-m', 'rotation_control.cli', 'launch', 'sim_roll', 'composed:=true',
-            'flight_planner:=true', f'record:={mcap}', 'view:=true', f'view_port:={port}', f'stats_path:={stats}'])
+            'behavior:=stand', 'flight_planner:=true', f'record:={mcap}', 'view:=true', f'view_port:={port}', f'stats_path:={stats}'])
         wait_for(lambda: 'live view: ws://' in log_text(launch), STARTUP, what='the live view')
         channels, got = receive_topic(port, '/joint_states', STARTUP)
         assert launch.poll() is None, log_text(launch)[-3000:]
@@ -52,6 +51,7 @@ def test_sim_roll_records_and_serves_a_live_view(tmp_path):
     check_layout(mcap)
     messages, types = read_all(mcap)   # every message decodes (rosbags)
     assert types['/contact_markers'] == 'visualization_msgs/msg/MarkerArray'
+    check_issue_topics(messages, types, with_plan=True)   # every topic issue 23 lists
     ticks = json.loads(stats.read_text())['ticks']
     stamps = np.array([stamp_ns(m) for _, m in messages['/joint_states']])
     assert stamps[0] == 0 and np.all(np.abs(np.diff(stamps) - TICK_NS) <= 1), \
@@ -65,6 +65,7 @@ def test_sim_roll_records_and_serves_a_live_view(tmp_path):
             (topic, len(times), len(stamps), sorted(extra))
         assert len(np.unique(times)) == len(times), topic
     assert len(messages['/robot_description']) == 1
+    check_graph_content(messages, types, stamps)
     plans = messages['/flight_plan/path']   # the planner's plan, as nav_msgs/Path
     assert types['/flight_plan/path'] == 'nav_msgs/msg/Path' and len(plans) >= 1
     assert len(plans[0][1].poses) > 2 and plans[0][1].header.frame_id == 'odom'
@@ -78,6 +79,58 @@ def test_sim_roll_records_and_serves_a_live_view(tmp_path):
     assert feasibility['ticks'] == len(stamps) and len(feasibility['joints']) == 21
     ratios = {n: j['peak_speed_ratio'] for n, j in feasibility['joints'].items()}
     assert all(0 <= r <= 1.05 for r in ratios.values()), ratios
+
+
+def check_graph_content(messages, types, stamps):
+    """The graph's targets, decisions and indices, tick for tick."""
+    from rotation_control.indices import centroidal_state
+    from rotation_control.model import RobotModel
+    from rotation_control.recording import layout
+    robot = RobotModel.load('humanoid')
+    names = robot.contact_names
+    counts = check_decisions(messages, names)   # kept = the active set, with their reasons
+    assert counts['kept'] > 0 and counts['not offered'] > 0, counts
+    assert all(status_values(m)['pass1'] == 'solved' for _, m in
+               messages['/contact_supervisor/decisions'][:10])   # standing: pass 1 solves
+    for topic in ('excursion', 'angular_momentum', 'angular_velocity', 'com_velocity'):
+        msgs = messages[f'/rotation_targets/{topic}']
+        got = np.array([[m.vector.x, m.vector.y, m.vector.z] for _, m in msgs])
+        assert np.all(np.isfinite(got)) and msgs[0][1].header.frame_id == 'odom', topic
+    status = [status_values(m) for _, m in messages['/wbc_controller/qp_status']]
+    assert all(s['pass2_status'] for s in status if s['ok'] == 'true')
+    # the indices of each tick are the core's of that tick's recorded state (odom + joints)
+    joints = {stamp_ns(m): m for _, m in messages['/joint_states']}
+    order = None
+    index = {'/rotation_indices/angular_momentum': 'H', '/rotation_indices/linear_momentum': 'L',
+             '/rotation_indices/angular_velocity': 'omega'}
+    recorded = {topic: {stamp_ns(m): m for _, m in messages[topic]} for topic in index}
+    com = {stamp_ns(m): m for _, m in messages['/rotation_indices/com']}
+    checked = 0
+    for _, odom in messages['/odom'][::15]:
+        t = stamp_ns(odom)
+        if t not in joints or t not in com or any(t not in r for r in recorded.values()):
+            continue
+        js = joints[t]
+        if order is None:
+            order = [list(js.name).index(n) for n in robot.joint_names]
+        p, o = odom.pose.pose.position, odom.pose.pose.orientation
+        lin, ang = odom.twist.twist.linear, odom.twist.twist.angular
+        quat = np.array([o.x, o.y, o.z, o.w])
+        q = np.r_[p.x, p.y, p.z, quat / np.linalg.norm(quat), np.asarray(js.position)[order]]
+        v = np.r_[lin.x, lin.y, lin.z, ang.x, ang.y, ang.z, np.asarray(js.velocity)[order]]
+        c = centroidal_state(robot, q, v)
+        for topic, field in index.items():
+            m = recorded[topic][t].vector
+            np.testing.assert_allclose([m.x, m.y, m.z], getattr(c, {
+                'H': 'angular_momentum', 'L': 'linear_momentum',
+                'omega': 'angular_velocity'}[field]), rtol=0, atol=1e-9, err_msg=topic)
+        pt = com[t].point
+        np.testing.assert_allclose([pt.x, pt.y, pt.z], c.com, rtol=0, atol=1e-9)
+        checked += 1
+    assert checked >= len(stamps) // 15 - 2, checked
+    layout_json = json.loads(layout.text())   # the layout reads what a graph recording holds
+    assert layout.topics_used(layout_json) <= set(types)
+    check_foxglove_layout(layout_json, messages, types)
 
 
 def test_run_view_serves_joint_states(tmp_path):

@@ -272,8 +272,8 @@ def tf_message(ns, q_base, frame_id='odom', child_frame_id='base_link', links=()
     """tf2_msgs/TFMessage: the base transform and each link's from its parent link.
 
     `links`: (parent, child, translation, quaternion xyzw) as
-    :class:`rotation_control.model.link_transforms.LinkTransforms` gives them. None where
-    tf2_msgs is not installed.
+    :class:`rotation_control.model.link_transforms.LinkTransforms` gives them; `q_base` None:
+    the links only (``/tf_static``). None where tf2_msgs is not installed.
     """
     try:
         from geometry_msgs.msg import TransformStamped
@@ -292,5 +292,5 @@ def tf_message(ns, q_base, frame_id='odom', child_frame_id='base_link', links=()
         r.x, r.y, r.z, r.w = floats(xyzw)
         return t
 
-    return TFMessage(transforms=[transform(frame_id, child_frame_id, q_base[:3], q_base[3:7])]
-                     + [transform(*link) for link in links])
+    base = [] if q_base is None else [transform(frame_id, child_frame_id, q_base[:3], q_base[3:7])]
+    return TFMessage(transforms=base + [transform(*link) for link in links])

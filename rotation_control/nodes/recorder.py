@@ -33,6 +33,8 @@ PARAMETERS = {
 }
 
 QUEUE_DEPTH = 20000   # messages per topic the recorder's subscriptions hold until taken
+DRAIN_QUIET, DRAIN_LIMIT = 0.3, 10.0   # s: at a stop, take queued messages until none came for
+                                       # DRAIN_QUIET, for at most DRAIN_LIMIT (wall time)
 
 # topic -> (type, QoS role); every topic the graphs publish that a user would look at.
 GRAPH_TOPICS = {
@@ -100,10 +102,33 @@ def stamp_reader(msg_type):
         return lambda data: _time_at(data, 8) if len(data) >= 16 and data[4:8] != b'\0\0\0\0' \
             else None
 
+    if msg_type == 'diagnostic_msgs/msg/DiagnosticStatus':
+        return _key_value_stamp
+
     def search(data):
         match = _STAMP_NS.search(data)
         return int(match.group(1)) if match else None
     return search
+
+
+_KEY = b'stamp_ns\x00'
+
+
+def _key_value_stamp(data):
+    """The ``stamp_ns`` KeyValue of a DiagnosticStatus' CDR bytes, or None: after the key's
+    string comes the value's uint32 length, aligned to 4 from the CDR origin (byte 4; padding
+    bytes are not zeroed by every serializer, so the value is read by its length), then the
+    digits."""
+    at = data.find(_KEY)
+    if at < 0:
+        return None
+    pos = at + len(_KEY)
+    pos += (4 - (pos - 4) % 4) % 4
+    if pos + 4 > len(data):
+        return None
+    (length,) = struct.unpack_from('<I', data, pos)
+    text = bytes(data[pos + 4:pos + 4 + length]).rstrip(b'\x00')
+    return int(text) if text.isdigit() and len(text) <= 19 else None
 
 
 def _time_at(data, offset):
@@ -145,14 +170,15 @@ class RecorderNode(Node):
                                 ('diagnostics', qos.DIAGNOSTICS))}
         profiles = dict(deep, latched=qos.LATCHED, clock=qos.CLOCK)
         self.types = {}
+        self.subs = []
         for topic, (msg_type, role) in GRAPH_TOPICS.items():
             cls = message_class(msg_type)
             if cls is None:
                 self.get_logger().warning(f'{topic}: {msg_type} is not installed; not recorded')
                 continue
             self._add(topic, msg_type, 'state' if role == 'clock' else role)
-            self.create_subscription(cls, topic, self._callback(topic, msg_type, cls),
-                                     profiles[role], raw=True)
+            self.subs.append(self.create_subscription(
+                cls, topic, self._callback(topic, msg_type, cls), profiles[role], raw=True))
         for name in self.robot.contact_names:
             self._add(self.derived.contact_topic(name), WRENCH_TYPE, 'state')
         self._add('/contact_markers', 'visualization_msgs/msg/MarkerArray', 'state')
@@ -206,8 +232,39 @@ class RecorderNode(Node):
         for topic, message in self.derived.contacts(t_ns, q, forces, active):
             self._write(topic, encoder(self.types[topic])(message), t_ns)
 
+    def drain(self, quiet=DRAIN_QUIET, limit=DRAIN_LIMIT):
+        """Take what the subscriptions' caches still hold (a stop comes while the last ticks are
+        in them: the graph's processes stop together), until none came for `quiet` [s] or
+        `limit` [s] passed. Returns the messages taken."""
+        import time
+        taken, start = 0, time.monotonic()
+        last = start
+        while time.monotonic() - last < quiet and time.monotonic() - start < limit:
+            got = 0
+            for sub in self.subs:
+                while True:
+                    with sub.handle:
+                        info = sub.handle.take_message(sub.msg_type, sub.raw)
+                    if info is None:
+                        break
+                    sub.callback(info[0])
+                    got += 1
+            taken += got
+            if got:
+                last = time.monotonic()
+            else:
+                time.sleep(0.01)
+        return taken
+
     def close(self):
-        """Complete the MCAP file (summary, footer) and stop the view."""
+        """Record what the subscriptions still hold, complete the MCAP file (summary, footer)
+        and stop the view."""
+        try:
+            taken = self.drain()
+            if taken:
+                self.get_logger().info(f'{taken} messages still queued at the stop, recorded')
+        except Exception as exc:   # a context already shut down: record what we have
+            self.get_logger().warning(f'could not take the queued messages: {exc}')
         for sink in self.sinks:
             sink.close()
         self.sinks = []

@@ -9,8 +9,9 @@ a robot without an IMU: the support foot is taken to be flat on the ground, see
 frame (``/rotation_indices/angular_momentum`` H about the CM, ``angular_velocity`` omega = Ic^-1 H,
 ``excursion`` phi of Eq. 1 as an unbounded rotation vector, ``excursion_orientation`` R_phi),
 ``/rotation_indices/com`` and ``/rotation_indices/linear_momentum``, and ``/tf``: odom -> base_link
-and every link from its parent link (as robot_state_publisher would from ``/joint_states``), where
-tf2_msgs is installed (.ci/bootstrap builds it when ROS 2 comes from the PyPI wheels).
+and every moving joint's child link from its parent link, with the URDF's fixed joints latched
+once on ``/tf_static`` (as robot_state_publisher does from ``/joint_states``), where tf2_msgs is
+installed (.ci/bootstrap builds it when ROS 2 comes from the PyPI wheels).
 """
 import sys
 
@@ -95,11 +96,21 @@ class StateEstimator(Node):
             self.get_logger().info('tf2_msgs is not installed: /tf is not published (the base '
                                    'pose is on /odom)')
             return None
+        import pinocchio as pin
+
         from rotation_control.model.link_transforms import LinkTransforms
-        self.links = LinkTransforms(self.robot)
+        from rotation_control.recording.run_topics import fixed_joint_pairs
+        links = LinkTransforms(self.robot)
+        fixed = fixed_joint_pairs(self.robot.urdf_text)
+        self.links = lambda q: [t for t in links(q) if (t[0], t[1]) not in fixed]
         if self.robot.root_link != self.base:
             self.get_logger().warning(f"base_frame '{self.base}' is not the URDF's root link "
                                       f"'{self.robot.root_link}': /tf has two trees")
+        # the fixed joints once, latched (their transforms do not depend on q)
+        self.tf_static_pub = self.create_publisher(TFMessage, '/tf_static', qos.LATCHED)
+        static = cv.tf_message(0, None, links=[t for t in links(pin.neutral(self.robot.model))
+                                               if (t[0], t[1]) in fixed])
+        self.tf_static_pub.publish(static)
         return self.create_publisher(TFMessage, '/tf', qos.TF,
                                      event_callbacks=qos.quiet_publisher())
 
