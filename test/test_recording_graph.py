@@ -128,9 +128,11 @@ def check_graph_content(messages, types, stamps):
         np.testing.assert_allclose([pt.x, pt.y, pt.z], c.com, rtol=0, atol=1e-9)
         checked += 1
     assert checked >= len(stamps) // 15 - 2, checked
-    layout_json = json.loads(layout.text())   # the layout reads what a graph recording holds
-    assert layout.topics_used(layout_json) <= set(types)
-    check_foxglove_layout(layout_json, messages, types)
+    from rotation_control.resources import share_dir
+    for path in sorted((share_dir() / layout.LAYOUT_FILE).parent.glob('*.json')):
+        layout_json = json.loads(path.read_text())   # each layout reads what the graph recorded
+        assert layout.topics_used(layout_json) <= set(types), path.name
+        check_foxglove_layout(layout_json, messages, types)
 
 
 def test_run_view_serves_joint_states(tmp_path):

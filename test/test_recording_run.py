@@ -194,8 +194,42 @@ def test_foxglove_layout_is_current_and_reads_recorded_topics(roll):
             '/rotation_targets/excursion', '/contact_supervisor/decisions',
             '/wbc_controller/qp_status'} <= used
     messages, types = read_all(roll[0])
-    assert used <= set(types), used - set(types)
-    check_foxglove_layout(json.loads(committed), messages, types)
+    layouts = sorted((share_dir() / layout.LAYOUT_FILE).parent.glob('*.json'))
+    assert layouts
+    for path in layouts:   # every layout shipped: Foxglove's layout data, reading this recording
+        data = json.loads(path.read_text())
+        assert layout.topics_used(data) <= set(types), (path.name, used - set(types))
+        check_foxglove_layout(data, messages, types)
+
+
+def test_layout_check_refuses_what_foxglove_would_not_show(roll):
+    """The layout check fails on foxglove-sdk's embed format (an empty layout for Import from
+    file), a panel left out of the mosaic, a topic or field the recording lacks, a plot of a
+    non-number, and a header-stamped series of a message without a Header."""
+    import copy
+
+    import foxglove.layouts as fl
+
+    from rotation_control.recording import layout
+    messages, types = read_all(roll[0])
+    good = layout.build()
+    check_foxglove_layout(good, messages, types)
+    sdk_format = json.loads(fl.Layout(content=layout.panels()['3D!scene'][1]).to_json())
+    bad = [sdk_format]
+    lost = copy.deepcopy(good)
+    lost['layout']['second'] = 'Plot!excursion'
+    bad.append(lost)
+    for path, method in (('/rotation_targets/no_such_topic.vector.y', 'headerStamp'),
+                         ('/rotation_indices/excursion.vector.w', 'headerStamp'),
+                         ('/rotation_indices/excursion.header.frame_id', 'headerStamp'),
+                         ('/wbc_controller/qp_status.level', 'headerStamp')):
+        wrong = copy.deepcopy(good)
+        wrong['configById']['Plot!excursion']['paths'][0].update(value=path,
+                                                                 timestampMethod=method)
+        bad.append(wrong)
+    for data in bad:
+        with pytest.raises((AssertionError, KeyError)):
+            check_foxglove_layout(data, messages, types)
 
 
 def test_report_reads_the_recording_as_the_log(roll, robot):
