@@ -28,7 +28,8 @@ def test_sim_roll_records_and_serves_a_live_view(tmp_path):
     try:
         launch = procs.start('launch', [
             sys.executable, '-m', 'rotation_control.cli', 'launch', 'sim_roll', 'composed:=true',
-            'behavior:=stand', 'flight_planner:=true', f'record:={mcap}', 'view:=true', f'view_port:={port}', f'stats_path:={stats}'])
+            'behavior:=stand', 'flight_planner:=true', f'record:={mcap}', 'view:=true',
+            f'view_port:={port}', f'stats_path:={stats}'])
         wait_for(lambda: 'live view: ws://' in log_text(launch), STARTUP, what='the live view')
         channels, got = receive_topic(port, '/joint_states', STARTUP)
         assert launch.poll() is None, log_text(launch)[-3000:]
@@ -98,6 +99,16 @@ def check_graph_content(messages, types, stamps):
         assert np.all(np.isfinite(got)) and msgs[0][1].header.frame_id == 'odom', topic
     status = [status_values(m) for _, m in messages['/wbc_controller/qp_status']]
     assert all(s['pass2_status'] for s in status if s['ok'] == 'true')
+    # a wrench per touching geometry and tick, the simulator's force (/ground_truth/contacts)
+    truth = [json.loads(m.data) for _, m in messages['/ground_truth/contacts']]
+    truth = {int(b['stamp_ns']): b['forces'] for b in truth}
+    for name in names:
+        topic = '/contact_forces/' + ''.join(c if c.isalnum() or c == '_' else '_' for c in name)
+        touched = {t for t, f in truth.items() if name in f and np.any(np.asarray(f[name]) != 0)}
+        got = {stamp_ns(m): m.wrench.force for _, m in messages.get(topic, [])}
+        assert set(got) <= touched and len(touched - set(got)) <= 1, (name, len(got), len(touched))
+        for t, f in got.items():
+            np.testing.assert_allclose([f.x, f.y, f.z], truth[t][name], rtol=0, atol=1e-12)
     # the indices of each tick are the core's of that tick's recorded state (odom + joints)
     joints = {stamp_ns(m): m for _, m in messages['/joint_states']}
     order = None

@@ -51,7 +51,8 @@ def tracked_targets(targets, centroidal, phi, rotation):
         present value.
     """
     t = targets
-    omega_target = centroidal.angular_velocity if t.angular_velocity is None else t.angular_velocity
+    omega_target = (centroidal.angular_velocity if t.angular_velocity is None
+                    else t.angular_velocity)
     # The excursion the spring of Eq. 4 pulls toward, as a vector: phi + D(phi_hat, phi).
     phi_target = phi if t.excursion is None else phi + excursion_distance(t.excursion, rotation)
     return {
