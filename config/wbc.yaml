@@ -25,6 +25,12 @@ zero_work:                    # v_{t+h} = J (v + h a) -> 0, weight W_v = normali
                               #   the paper's W_v = 1000 on RC-1 (3.92 kg, 0.567 m), the same
                               #   balance against the momentum and torque terms at any size;
                               #   `weight:` instead sets W_v itself
+regularization:               # not in the paper: 1/2 w ||x||^2 on a, tau and gamma keeps the QP strictly
+  weight_a: 1.0e-6            #   convex (weights in the QP's SI units: a in m/s², rad/s²; tau in N·m;
+  weight_tau: 1.0e-4          #   gamma unitless); the forward roll was tuned with these and is
+  weight_gamma: 1.0e-8        #   sensitive to them
+regularization_lambda:        # not in the paper: 1/2 w ||lambda||^2 on the contact forces [N]: strict
+  weight: 1.0e-6              #   convexity in every supervisor pass
 symmetry:                     # not in the paper: I_p (a_l - s a_r) = I_p (-kp d - kd d_dot) for each
   weight: 0.0                 #   mirrored joint pair l_*/r_*, d = theta_l - s theta_r; 0 = off
   kp: 100.0                   # 1/s²
@@ -39,6 +45,14 @@ supervisor:                   # Section VI inclusion test
   torque_threshold: 0.1       # N·m about the CM
 solver: proxqp                # the QP solver: proxqp (ProxSuite's dense ProxQP, warm-started per
                               #   problem size) or daqp (DAQP's dual active set; README, bench wbc)
+proxqp:                       # ProxQP's settings (control/qp_solver.py says why these values)
+  eps_abs: 1.0e-9             # absolute tolerance on the primal and dual residuals (QP units)
+  max_iter: 300               # iteration cap of a cold solve (equality-constrained initial guess)
+  warm_max_iter: 50           # iteration cap of a warm-started solve; then once more cold
+  warm_rho: 1.0e-7            # ProxQP's proximal parameter rho [-] at the start of a warm solve
+daqp:                         # DAQP's settings
+  primal_tol: 1.0e-6          # largest constraint violation of a solution (QP units)
+  iter_limit: 300             # active-set changes before a solve gives up
 eliminate_torques: true       # solve the QP over (gamma, a, lambda), tau substituted from Eq. 2's
                               #   joint rows (same optimum, about half the solve time); false: the
                               #   full x = (tau, gamma, a, lambda)

@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from rotation_control.cli import main
-from rotation_control.control.wbc_controller import load_config, zero_work_weight
+from rotation_control.control.objectives.zero_work import zero_work_weight
+from rotation_control.control.wbc_controller import load_config
 from rotation_control.errors import ModelError
 from rotation_control.model import RobotModel
 from rotation_control.resources import robot_config_path, robot_names, share_dir

@@ -414,8 +414,8 @@ def test_compiled_assembly_equals_the_term_by_term_qp(robot, roll_qps):
     tick of a recorded roll, both passes; the roll's symmetry objective (rows on a, not in the
     paper) is part of the compiled assembly."""
     from rotation_control.control.objectives.symmetry import SymmetryObjective
-    from rotation_control.control.torque_elimination import (build_torque_free_problem,
-                                                              eliminate_torques)
+    from qp_reference import build_torque_free_problem
+    from rotation_control.control.torque_elimination import eliminate_torques
     from rotation_control.control.wbc_problem import build_problem
     controller = make_behavior('forward_roll', robot).controller
     assert controller.assembler.compiled
@@ -572,15 +572,15 @@ def test_solve_3x3_matches_numpy():
 def test_compiled_assembly_takes_other_objectives_rows_on_the_accelerations(robot, roll_qps):
     """An objective beyond config/wbc.yaml's whose terms are rows on a alone stays on the
     compiled path, and its QP equals the term-by-term one; one with terms elsewhere falls back."""
-    from rotation_control.control.objectives import term
-    from rotation_control.control.torque_elimination import build_torque_free_problem
-    from rotation_control.control.torque_free_assembly import TorqueFreeAssembler
+    from qp_reference import build_torque_free_problem
+    from rotation_control.control.objectives import Objective, term
+    from rotation_control.control.torque_free_assembly import QpAssembler
 
-    class JointAccelerationRows:
-        name, uses_points = 'test_rows', False
+    class JointAccelerationRows(Objective):   # no name: not registered for the controller
+        uses_points = False
 
         def __init__(self, cols='a'):
-            self.cols = cols
+            self.name, self.cols = 'test_rows', cols
 
         def terms(self, ctx):
             vs = ctx.vars
@@ -593,7 +593,7 @@ def test_compiled_assembly_takes_other_objectives_rows_on_the_accelerations(robo
     base = roll_qps[0][2].qp.objectives
     for extra, compiled in ((JointAccelerationRows(), True), (JointAccelerationRows('tau'), False)):
         objectives = list(base) + [extra]
-        assembler = TorqueFreeAssembler(objectives)
+        assembler = QpAssembler(objectives)
         assert assembler.compiled
         for _, _, out in roll_qps[::15]:
             ctx = replace(out.qp.context, fixed=None)

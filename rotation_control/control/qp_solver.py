@@ -16,7 +16,8 @@ import daqp
 import numpy as np
 import proxsuite
 
-from rotation_control.errors import unknown_choice
+from rotation_control.config_files import load_yaml
+from rotation_control.errors import ConfigError, unknown_choice
 
 INF = 1e20  # ProxSuite's "no bound"
 
@@ -34,6 +35,15 @@ class QpSolution:
     solve_time: float  # [s], wall clock of the solve call
 
 
+def solver_settings(name, config=None, given=None):
+    """Settings of the controller's solver `name`: the section `name` of `config` (the
+    controller config; config/wbc.yaml when None) with the keyword arguments `given` over it."""
+    if config is None:
+        config, _ = load_yaml('wbc.yaml')
+    settings = {**config.get(name, {}), **(given or {})}
+    return settings
+
+
 def _finite(a):
     """`a` with infinite bounds as ProxSuite's +-INF (two ufuncs: np.clip's wrapper costs more)."""
     return np.maximum(np.minimum(a, INF), -INF)
@@ -41,6 +51,8 @@ def _finite(a):
 
 class ProxQpSolver:
     """Dense ProxQP with box constraints, warm-started tick to tick.
+
+    Settings come from config/wbc.yaml's ``proxqp`` section (keyword arguments override them):
 
     Args:
         eps_abs: absolute tolerance on primal and dual residuals. 1e-9 rather than 1e-6: near 1e-6
@@ -60,9 +72,11 @@ class ProxQpSolver:
 
     name = 'proxqp'
 
-    def __init__(self, eps_abs=1e-9, max_iter=300, warm_max_iter=50, warm_rho=1e-7):
-        self.eps_abs, self.max_iter, self.warm_max_iter = eps_abs, max_iter, warm_max_iter
-        self.warm_rho = warm_rho
+    def __init__(self, config=None, **given):
+        s = _settings('proxqp', config, given, ('eps_abs', 'max_iter', 'warm_max_iter',
+                                                 'warm_rho'))
+        self.eps_abs, self.warm_rho = float(s['eps_abs']), float(s['warm_rho'])
+        self.max_iter, self.warm_max_iter = int(s['max_iter']), int(s['warm_max_iter'])
         self._workspaces = {}
 
     def _workspace(self, problem):
@@ -132,6 +146,8 @@ class DaqpSolver:
     a poor initial active set itself (tested with random ones), so there is no second, cold
     attempt; a failed solve forgets its size's active set.
 
+    Settings come from config/wbc.yaml's ``daqp`` section (keyword arguments override them):
+
     Args:
         primal_tol: largest constraint violation of a solution (DAQP's default 1e-6).
         iter_limit: active-set changes before a solve gives up (reported, not raised): the
@@ -142,8 +158,9 @@ class DaqpSolver:
     name = 'daqp'
     BIG = 1e30   # DAQP's "no bound"
 
-    def __init__(self, primal_tol=1e-6, iter_limit=300):
-        self.settings = {'primal_tol': float(primal_tol), 'iter_limit': int(iter_limit)}
+    def __init__(self, config=None, **given):
+        s = _settings('daqp', config, given, ('primal_tol', 'iter_limit'))
+        self.settings = {'primal_tol': float(s['primal_tol']), 'iter_limit': int(s['iter_limit'])}
         self._active = {}   # (n, n_eq, n_in) -> rows active in the last solve of that size
 
     def solve(self, problem):
@@ -182,12 +199,25 @@ _DAQP_STATUS = {1: 'solved', 2: 'solved_soft', -1: 'infeasible', -2: 'cycling',
                 -6: 'overdetermined_initial_active_set', -7: 'time_limit', -8: 'unsupported'}
 
 
-def make_solver(name):
-    """The controller's QP solver called `name` in config/wbc.yaml's ``solver``."""
+def _settings(name, config, given, keys):
+    """The settings `keys` of solver `name` (see :func:`solver_settings`); a ConfigError names
+    a missing or unknown one."""
+    settings = solver_settings(name, config, given)
+    unknown, missing = set(settings) - set(keys), set(keys) - set(settings)
+    if unknown or missing:
+        raise ConfigError(f"config/wbc.yaml ({name}): settings {', '.join(sorted(keys))} are "
+                          f"needed; unknown: {', '.join(sorted(unknown)) or 'none'}, missing: "
+                          f"{', '.join(sorted(missing)) or 'none'}")
+    return settings
+
+
+def make_solver(name, config=None):
+    """The controller's QP solver called `name` in config/wbc.yaml's ``solver``, with its
+    settings from the controller config `config` (config/wbc.yaml when None)."""
     solvers = {'proxqp': ProxQpSolver, 'daqp': DaqpSolver}
     if name not in solvers:
         raise unknown_choice('QP solver', name, solvers, where='config/wbc.yaml (solver)')
-    return solvers[name]()
+    return solvers[name](config)
 
 
 class QpSolversSolver:

@@ -1,14 +1,13 @@
-"""The torque-free whole-body QP assembled in one compiled call: the controller's fast path.
+"""The whole-body QP the controller's solver gets, and the one dispatch that builds it.
 
-:func:`~rotation_control.control.torque_elimination.build_torque_free_problem` assembles the QP
-over y = (gamma, a, lambda) from the objectives' terms, one numpy call at a time; on this 2-core
-machine that costs about 0.4 ms per pass, mostly in calling numpy. For the objectives of
-config/wbc.yaml the rows are known in advance, and this module assembles the same matrices in
-one numba call from what each objective computes per tick (its ``target``):
+:func:`assemble` builds the torque-free QP over y = (gamma, a, lambda) in one compiled (numba)
+call; on this 2-core machine the term-by-term route costs about 0.4 ms per pass, mostly in calling
+numpy. The kernel has one slot per form of term (:class:`~rotation_control.control.objectives.Objective`
+``kernel_slot``) and reads from each objective what its slot needs per tick:
 
     momentum (Eqs. 3, 4)   Ag a = b_m                        on a,          weights w_m per row
-    any other objective    R a = b_R (its terms' rows)       on a only,     weight w_R
-    pose (Eqs. 5, 6)       tau = tau_d                       on tau,        weight w_p
+    acceleration_rows      R a = b_R (any other objective)   on a only,     weight w_R
+    torque (Eqs. 5, 6)     tau = tau_d                       on tau,        weight w_p
     blend (Eq. 7)          (tau_a - tau_b) gamma - tau = -tau_b  on (tau, gamma), weight w_b
     zero work (Section V)  h J a = -J v                      on a,          weight Wv
     regularization         a, tau, gamma, lambda = 0                        small weights
@@ -20,29 +19,26 @@ g_t = -(w_p tau_d + w_b tau_b) and the blend's coupling c = -w_b (tau_a - tau_b)
 
     H_zz += D K^T K,   g_z += K^T (g_t + D t0),   H_gamma,z += c^T K,   g_gamma += c^T t0.
 
-:class:`TorqueFreeAssembler` uses the kernel when the controller's objectives include these (with
-scalar weights on the tau terms) and every other objective's terms are rows on the accelerations
-alone (contact-independent); otherwise the term-by-term builder. The tests check that both give
-the same QP on the ticks of a recorded roll.
+:class:`QpAssembler` is the dispatch (docs/design/objectives.md): the full QP with tau
+(:func:`~rotation_control.control.wbc_problem.build_problem`) when the config says
+``eliminate_torques: false``; else the kernel whenever every objective fills a slot (scalar
+weights on the tau terms) and, this tick, every ``acceleration_rows`` objective gives rows on a;
+else the full QP from the terms with tau eliminated
+(:func:`~rotation_control.control.torque_elimination.eliminate_torques`). The objectives' terms are
+the definition; the tests check the kernel's QP against an independent term-by-term builder on the
+ticks of a recorded roll.
 """
 import numpy as np
 
 from rotation_control._jit import njit
-from rotation_control.control.objectives.blend_tracker import BlendObjective
-from rotation_control.control.objectives.momentum import (AngularMomentumObjective,
-                                                          LinearMomentumObjective)
-from rotation_control.control.objectives.pose_tracker import PoseObjective
-from rotation_control.control.objectives.zero_work import (ForceRegularizationObjective,
-                                                           RegularizationObjective,
-                                                           ZeroWorkObjective)
-from rotation_control.control.torque_elimination import (TorqueFreeProblem,
-                                                          build_torque_free_problem)
 from rotation_control.control.actuator_limits import torque_bounds
-from rotation_control.control.wbc_problem import joint_acceleration_bounds
+from rotation_control.control.torque_elimination import TorqueFreeProblem, eliminate_torques
+from rotation_control.control.wbc_problem import build_problem, joint_acceleration_bounds
 
-# the objective types the kernel knows, each exactly once
-KNOWN = (LinearMomentumObjective, AngularMomentumObjective, PoseObjective, BlendObjective,
-         ZeroWorkObjective, RegularizationObjective, ForceRegularizationObjective)
+# the kernel's slots that take one objective each (the momentum slot: one per rows; the
+# 'acceleration_rows' slot any number)
+SINGLE_SLOTS = ('torque', 'blend', 'zero_work', 'regularization', 'force_regularization')
+SCALAR_WEIGHT_SLOTS = ('torque', 'blend', 'zero_work', 'force_regularization')
 
 
 @njit
@@ -159,75 +155,100 @@ def assemble(M, h, J, v, dt, rows, rows_b, rows_w, extra, extra_b, extra_w, tau_
     return H, g, A, b, C, l, u, lb, ub, T
 
 
-class TorqueFreeAssembler:
-    """Builds the torque-free QP for a fixed list of objectives: compiled when it can.
+class QpAssembler:
+    """Builds the whole-body QP the solver gets for a fixed list of objectives (the dispatch of
+    the module doc).
 
     Args:
         objectives: the controller's objectives (see control/objectives).
+        eliminate_torques: build the torque-free QP (True, the default) or the full one with tau.
     """
 
-    def __init__(self, objectives):
+    def __init__(self, objectives, eliminate_torques=True):
         self.objectives = objectives
-        self.by_type = {type(o): o for o in objectives}
+        self.eliminate_torques = bool(eliminate_torques)
+        slots = {}
+        for o in objectives:
+            slots.setdefault(getattr(o, 'kernel_slot', 'acceleration_rows'), []).append(o)
+        self.slots = slots
+        self.momentum = slots.get('momentum', [])
         # objectives the kernel takes as plain rows on a (each must say so per tick, see build)
-        self.others = [o for o in objectives if type(o) not in KNOWN]
+        self.others = slots.get('acceleration_rows', [])
         self._no_rows = None
-        self.compiled = (len(objectives) == len(self.by_type) and set(KNOWN) <= set(self.by_type)
+        rows = [(o.rows.start, o.rows.stop) for o in self.momentum]
+        self.compiled = (self.eliminate_torques and None not in slots
+                         and set(slots) <= {'momentum', 'acceleration_rows', *SINGLE_SLOTS}
+                         and all(len(slots.get(k, ())) <= 1 for k in SINGLE_SLOTS)
+                         and len(set(rows)) == len(rows)
                          and all(not getattr(o, 'uses_points', True) for o in self.others)
-                         and all(np.isscalar(self.by_type[t].weight)
-                                 for t in (PoseObjective, BlendObjective, ZeroWorkObjective,
-                                           ForceRegularizationObjective)))
+                         and all(np.isscalar(o.weight)
+                                 for k in SCALAR_WEIGHT_SLOTS for o in slots.get(k, ())))
         if self.compiled:
-            lin, ang = self.by_type[LinearMomentumObjective], self.by_type[AngularMomentumObjective]
-            self._momentum_w = {}
-            for on_lin in (False, True):
-                for on_ang in (False, True):
-                    w = np.zeros(6)
-                    w[:3] = lin.weight if on_lin else 0.0
-                    w[3:] = ang.weight if on_ang else 0.0
-                    self._momentum_w[on_lin, on_ang] = w
+            self._momentum_w = {}   # per tuple of which momentum objectives have a target
+
+    def _single(self, slot):
+        found = self.slots.get(slot)
+        return found[0] if found else None
 
     def build(self, ctx):
-        """The :class:`~rotation_control.control.torque_elimination.TorqueFreeProblem` of `ctx`."""
+        """The QP of `ctx`: a :class:`~rotation_control.control.torque_elimination.TorqueFreeProblem`
+        (a :class:`~rotation_control.control.wbc_problem.WbcProblem` with tau when
+        ``eliminate_torques`` is off)."""
+        if not self.eliminate_torques:
+            return build_problem(ctx, self.objectives)
         if not self.compiled:
-            return build_torque_free_problem(ctx, self.objectives)
+            return self._from_terms(ctx)
         fixed = ctx.fixed
         if not (isinstance(fixed, _Targets) and fixed.assembler is self):
             fixed = self._targets(ctx)
             if fixed is None:   # another objective's terms are not rows on a alone
                 ctx.fixed = None
-                return build_torque_free_problem(ctx, self.objectives)
+                return self._from_terms(ctx)
             ctx.fixed = fixed
         robot, vs = ctx.robot, ctx.vars
-        by_type = self.by_type
-        reg = by_type[RegularizationObjective].weights
+        zero_work = self._single('zero_work')
+        lam = self._single('force_regularization')
+        reg = self._single('regularization')
+        reg = (0.0, 0.0, 0.0) if reg is None else reg.weights
         a_lo, a_hi = joint_acceleration_bounds(ctx)
         tau_lo, tau_hi = torque_bounds(ctx)
         H, g, A, b, C, l, u, lb, ub, T = assemble(
             ctx.M, ctx.h, ctx.points.stacked_jacobian(), ctx.v, ctx.dt, ctx.Ag, fixed.rows_b,
             fixed.rows_w, fixed.extra, fixed.extra_b, fixed.extra_w, fixed.tau_d, fixed.pose_w,
             fixed.blend_d, fixed.tau_b,
-            fixed.blend_w, float(by_type[ZeroWorkObjective].weight), float(reg[0]),
-            float(reg[1]), float(reg[2]), float(by_type[ForceRegularizationObjective].weight),
+            fixed.blend_w, 0.0 if zero_work is None else float(zero_work.weight), float(reg[0]),
+            float(reg[1]), float(reg[2]), 0.0 if lam is None else float(lam.weight),
             float(robot.friction), tau_lo, tau_hi, a_lo, a_hi)
         return TorqueFreeProblem(H, g, A, b, C, l, u, lb, ub, vs, T, ctx.h[6:], ctx,
                                  self.objectives)
 
+    def _from_terms(self, ctx):
+        """The torque-free QP of `ctx` from the objectives' terms: the full QP, tau eliminated."""
+        return eliminate_torques(build_problem(ctx, self.objectives))
+
     def _targets(self, ctx):
         """The contact-independent inputs of the kernel (shared by both passes of a tick), or
         None when another objective's terms are not rows on the accelerations alone."""
-        by_type, na = self.by_type, ctx.vars.na
-        lin = by_type[LinearMomentumObjective].target(ctx)
-        ang = by_type[AngularMomentumObjective].target(ctx)
-        zero3 = np.zeros(3)
-        rows_b = np.concatenate((zero3 if lin is None else lin, zero3 if ang is None else ang))
-        rows_w = self._momentum_w[lin is not None, ang is not None]
+        na = ctx.vars.na
+        rows_b = np.zeros(6)
+        active = []
+        for o in self.momentum:
+            target = o.target(ctx)
+            active.append(target is not None)
+            if target is not None:
+                rows_b[o.rows] = target
+        rows_w = self._momentum_w.get(tuple(active))
+        if rows_w is None:
+            rows_w = np.zeros(6)
+            for o, on in zip(self.momentum, active):
+                rows_w[o.rows] = o.weight if on else 0.0
+            self._momentum_w[tuple(active)] = rows_w
         extra = self._extra_rows(ctx)
         if extra is None:
             return None
-        pose, blend = by_type[PoseObjective], by_type[BlendObjective]
-        tau_d = pose.target(ctx)
-        blend_target = blend.target(ctx)
+        pose, blend = self._single('torque'), self._single('blend')
+        tau_d = None if pose is None else pose.target(ctx)
+        blend_target = None if blend is None else blend.target(ctx)
         zeros = np.zeros(na)
         blend_d, tau_b = (zeros, zeros) if blend_target is None else blend_target
         return _Targets(self, rows_b, rows_w, *extra, zeros if tau_d is None else tau_d,
@@ -235,23 +256,22 @@ class TorqueFreeAssembler:
                         blend_d, tau_b, 0.0 if blend_target is None else float(blend.weight))
 
     def _extra_rows(self, ctx):
-        """(R, b_R, w_R) of the other objectives' rows on a (none: zero rows), or None when one
-        of their terms is not a row on a alone. An objective with ``rows(ctx)`` -> (R, b) and a
-        scalar weight gives them directly; otherwise its terms are read."""
+        """(R, b_R, w_R) of the ``acceleration_rows`` objectives (none: zero rows), or None when
+        one of them gives no rows on a alone this tick."""
         if not self.others:
             if self._no_rows is None:
                 self._no_rows = (np.zeros((0, ctx.robot.nv)), np.zeros(0), 0.0)
             return self._no_rows
-        if len(self.others) == 1 and hasattr(self.others[0], 'rows') \
-                and np.isscalar(self.others[0].weight):
-            R, b_R = self.others[0].rows(ctx)
-            return R, b_R, float(self.others[0].weight)
-        terms = [t for o in self.others for t in o.terms(ctx)]
-        if any(t.cols != ctx.vars.a or t.A is None for t in terms):
+        parts = [o.acceleration_rows(ctx) for o in self.others]
+        if any(part is None for part in parts):
             return None
-        # one weight per block: scale each term's rows by sqrt(w) (weights are >= 0)
-        R = np.vstack([t.A * np.sqrt(t.w if np.isscalar(t.w) else t.w[:, None]) for t in terms])
-        b_R = np.concatenate([t.b * np.sqrt(t.w) for t in terms])
+        if len(parts) == 1 and np.isscalar(parts[0][2]):
+            R, b_R, w = parts[0]
+            return R, b_R, float(w)
+        # one weight per block: scale each part's rows by sqrt(w) (weights are >= 0)
+        R = np.vstack([R * np.sqrt(w if np.isscalar(w) else np.asarray(w)[:, None])
+                       for R, _, w in parts])
+        b_R = np.concatenate([b * np.sqrt(w) for _, b, w in parts])
         return R, b_R, 1.0
 
 

@@ -23,23 +23,17 @@ from rotation_control.config_files import load_yaml
 from rotation_control.control.actuator_limits import envelope_torque_bounds
 from rotation_control.control.contact_points import ContactPointFinder
 from rotation_control.control.contact_supervisor import ContactSupervisor, geometry_wrenches
-from rotation_control.control.objectives.blend_tracker import BlendObjective
-from rotation_control.control.objectives.momentum import (AngularMomentumObjective,
-                                                          LinearMomentumObjective)
-from rotation_control.control.objectives.pose_tracker import PoseObjective
-from rotation_control.control.objectives.symmetry import SymmetryObjective
-from rotation_control.control.objectives.zero_work import (ForceRegularizationObjective,
-                                                           RegularizationObjective,
-                                                           ZeroWorkObjective)
+from rotation_control.control.objectives import make_objectives
 from rotation_control.control.qp_solver import make_solver
 from rotation_control.control.qp_variables import QpVariables
 from rotation_control.control.servo_targets import ServoGains, torque_consistent_targets
 from rotation_control.control.targets import Targets
 from rotation_control.control.torque_elimination import TorqueFreeProblem, eliminate_torques
-from rotation_control.control.torque_free_assembly import TorqueFreeAssembler
-from rotation_control.control.wbc_problem import ControlContext, build_problem
+from rotation_control.control.torque_free_assembly import QpAssembler
+from rotation_control.control.wbc_problem import ControlContext
 from rotation_control.errors import ConfigError, unknown_choice
 from rotation_control.indices import centroidal_state
+from rotation_control.sim.backend import DEFAULT_CONTROL_DT
 
 def load_config(overrides=None, name='wbc.yaml', robot=None):
     """The controller config of config/wbc.yaml with, per key, the robot config's ``controller``
@@ -91,15 +85,6 @@ def _resolve_gains(cfg, where):
     return cfg
 
 
-def zero_work_weight(robot, section):
-    """W_v of the zero-work objective: ``weight`` as given, or ``normalised_weight`` x (m l)^2
-    with the robot's mass m [kg] and height l [m] (:attr:`RobotModel.height`), so one setting
-    weighs the contact velocities alike against the momentum and torque terms at any size."""
-    if 'weight' in section:
-        return section['weight']
-    return float(section['normalised_weight']) * (robot.mass * robot.height) ** 2
-
-
 @dataclass
 class ControllerOutput:
     """One tick's result.
@@ -149,32 +134,21 @@ class WholeBodyController:
             says ``daqp``; see control/qp_solver.py).
     """
 
-    def __init__(self, robot, config=None, dt=1 / 60, solver=None):
+    def __init__(self, robot, config=None, dt=DEFAULT_CONTROL_DT, solver=None):
         self.robot, self.dt = robot, float(dt)
         self.config = cfg = load_config(robot=robot) if config is None else config
-        self.objectives = [
-            LinearMomentumObjective(**cfg['linear_momentum']),
-            AngularMomentumObjective(**cfg['angular_momentum']),
-            PoseObjective(**cfg['pose']),
-            BlendObjective(**cfg['blend']),
-            ZeroWorkObjective(weight=zero_work_weight(robot, cfg['zero_work'])),
-            RegularizationObjective(),
-            ForceRegularizationObjective(),
-        ]
-        # not in the paper (see objectives/symmetry.py); left out at weight 0, so the behaviors
-        # that do not ask for it keep the compiled assembly of exactly the paper's objectives
-        symmetry = cfg.get('symmetry', {})
-        if np.any(np.asarray(symmetry.get('weight', 0.0)) > 0):
-            self.objectives.append(SymmetryObjective(**symmetry))
+        # one per objective section of the config, in its order (control/objectives); one at
+        # weight 0 (the symmetry objective, not in the paper, by default) is left out
+        self.objectives = make_objectives(robot, cfg)
         self.supervisor = ContactSupervisor(robot, **cfg['supervisor'])
         self.contact_points = ContactPointFinder(robot)
-        self.solver = solver or make_solver(cfg.get('solver', 'proxqp'))
+        self.solver = solver or make_solver(cfg['solver'], cfg)
         self._limit_margin = float(cfg['joint_limits']['margin'])
         self._limit_horizon = cfg['joint_limits'].get('horizon')
         self.eliminate_torques = bool(cfg.get('eliminate_torques', True))
         self.servo_gains = ServoGains.from_config(robot, cfg.get('servo_gains'))
         self.clipped_targets = 0   # torque-consistent targets cut back by a joint limit
-        self.assembler = TorqueFreeAssembler(self.objectives)
+        self.assembler = QpAssembler(self.objectives, self.eliminate_torques)
         self.failures = 0
         self.timing = None   # a dict to fill with time per stage [s] (rotation-control bench wbc)
         self._warm_up()
@@ -245,10 +219,8 @@ class WholeBodyController:
     def build(self, ctx):
         """The QP of `ctx` the solver gets: with ``eliminate_torques`` (the default) the smaller
         one without tau (see :mod:`rotation_control.control.torque_elimination`), else the full
-        WbcProblem."""
-        if self.eliminate_torques:
-            return self.assembler.build(ctx)
-        return build_problem(ctx, self.objectives)
+        WbcProblem (the dispatch: :class:`~rotation_control.control.torque_free_assembly.QpAssembler`)."""
+        return self.assembler.build(ctx)
 
     def solve_problem(self, problem):
         """Solve a built QP; the solution's x is always the full (tau, gamma, a, lambda).

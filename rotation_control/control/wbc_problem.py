@@ -156,7 +156,6 @@ class FixedBlock:
     H: np.ndarray      # (n_fixed, n_fixed)
     g: np.ndarray      # (n_fixed,)
     terms: list
-    split: object = None   # its TorqueSplit (control/torque_elimination), once made
 
 
 def _shifted(cols, offset):

@@ -8,15 +8,16 @@ from functools import lru_cache
 
 import numpy as np
 
-from rotation_control.control.objectives import term
+from rotation_control.control.objectives import Objective, term
 from rotation_control.control.objectives.pose_tracker import JointGains, pose_torque
 
 
-class BlendObjective:
+class BlendObjective(Objective):
     """Eq. 7 between the two poses of ``targets.blend``."""
 
     name = 'blend'
     uses_points = False
+    kernel_slot = 'blend'
 
     def __init__(self, kp, kd, weight=1.0):
         self.kp, self.kd, self.weight = kp, kd, weight
@@ -31,6 +32,7 @@ class BlendObjective:
         return ctx.joint_inertia * kp * (ra - rb), pose_torque(ctx, rb, None, kp, kd)
 
     def terms(self, ctx):
+        """One term (tau_a - tau_b) gamma - tau = -tau_b on (tau, gamma), none without a blend."""
         target = self.target(ctx)
         if target is None:
             return []

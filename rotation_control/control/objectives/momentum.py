@@ -8,11 +8,11 @@ roll axis of a forward roll has no excursion spring: it is driven by its angular
 """
 import numpy as np
 
-from rotation_control.control.objectives import term
+from rotation_control.control.objectives import Objective, term
 from rotation_control.indices import excursion_distance
 
 
-class _MomentumObjective:
+class _MomentumObjective(Objective):
     """1/2 ||desired rate - (Ag a + Ag_dot v)[rows]||^2 for one half of the centroidal momentum.
 
     Gains `kp`, `kd` [1/s^2], [1/s] per world axis; `weight` per axis or scalar. Subclasses set
@@ -21,6 +21,7 @@ class _MomentumObjective:
 
     rows = slice(0, 3)
     uses_points = False
+    kernel_slot = 'momentum'
 
     def __init__(self, kp, kd, weight=1.0):
         self.kp, self.kd, self.weight = np.asarray(kp, float), np.asarray(kd, float), weight
@@ -33,6 +34,7 @@ class _MomentumObjective:
         return self.desired_rate(ctx) - ctx.Ag_bias[self.rows]
 
     def terms(self, ctx):
+        """One term Ag[rows] a = b (weight per world axis), none without a target."""
         b = self.target(ctx)
         if b is None:
             return []

@@ -10,7 +10,7 @@ joints not named (e.g. stiffer arms that must act as struts while the legs stay 
 """
 import numpy as np
 
-from rotation_control.control.objectives import term
+from rotation_control.control.objectives import Objective, term
 from rotation_control.errors import ConfigError
 
 
@@ -49,11 +49,12 @@ class JointGains:
         return self._gains
 
 
-class PoseObjective:
+class PoseObjective(Objective):
     """Eq. 5 on the behavior's single reference pose."""
 
     name = 'pose'
     uses_points = False
+    kernel_slot = 'torque'
 
     def __init__(self, kp, kd, weight=1.0):
         self.kp, self.kd, self.weight = kp, kd, weight
@@ -68,6 +69,7 @@ class PoseObjective:
         return pose_torque(ctx, t.pose, t.pose_velocity, kp, kd)
 
     def terms(self, ctx):
+        """One diagonal term tau = tau_d, none without a pose."""
         tau_d = self.target(ctx)
         if tau_d is None:
             return []

@@ -30,7 +30,7 @@ import numpy as np
 import pinocchio as pin
 
 from rotation_control._jit import njit
-from rotation_control.control.objectives import term
+from rotation_control.control.objectives import Objective, term
 
 MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) plane
 
@@ -99,11 +99,12 @@ def _rows(q, v, joint_inertia, il, ir, s, kp, kd, nv):
     return A, b
 
 
-class SymmetryObjective:
+class SymmetryObjective(Objective):
     """E_S above on every mirrored joint pair of the robot."""
 
     name = 'symmetry'
     uses_points = False
+    kernel_slot = 'acceleration_rows'
 
     def __init__(self, kp=0.0, kd=0.0, weight=0.0):
         self.kp, self.kd, self.weight = float(kp), float(kd), weight
@@ -120,7 +121,13 @@ class SymmetryObjective:
         il, ir, s = self.pairs(ctx.robot)
         return _rows(ctx.q, ctx.v, ctx.joint_inertia, il, ir, s, self.kp, self.kd, ctx.robot.nv)
 
+    def acceleration_rows(self, ctx):
+        """(A, b, weight) of :meth:`rows`, straight from the compiled rows."""
+        A, b = self.rows(ctx)
+        return A, b, self.weight
+
     def terms(self, ctx):
+        """One term of the pairs' rows on a, none for a robot without mirrored pairs."""
         A, b = self.rows(ctx)
         if A.shape[0] == 0:
             return []

@@ -1,4 +1,5 @@
-"""Zero-work contact condition as a heavily weighted objective (Section V).
+"""Zero-work contact condition as a heavily weighted objective (Section V), and the small
+regularization weights that keep the QP strictly convex.
 
 The post-half-step velocity of each contact point, v_{t+h} = J (v + h a) (after velocity
 integration, before position integration), is driven to zero with weight Wv = 1000.
@@ -7,36 +8,60 @@ from functools import lru_cache
 
 import numpy as np
 
-from rotation_control.control.objectives import Term, term
+from rotation_control.control.objectives import Objective, Term, term
 
 
-class ZeroWorkObjective:
+def zero_work_weight(robot, section):
+    """W_v of the zero-work objective: ``weight`` as given, or ``normalised_weight`` x (m l)^2
+    with the robot's mass m [kg] and height l [m] (:attr:`RobotModel.height`), so one setting
+    weighs the contact velocities alike against the momentum and torque terms at any size."""
+    if 'weight' in section:
+        return section['weight']
+    return float(section['normalised_weight']) * (robot.mass * robot.height) ** 2
+
+
+class ZeroWorkObjective(Objective):
     """||J (v + h a)||^2 with weight `weight` (the paper's Wv = 1000)."""
 
     name = 'zero_work'
     uses_points = True
+    kernel_slot = 'zero_work'
 
     def __init__(self, weight=1000.0):
         self.weight = weight
 
+    @classmethod
+    def from_config(cls, robot, section):
+        """W_v from ``weight`` or ``normalised_weight`` (see :func:`zero_work_weight`)."""
+        return cls(weight=zero_work_weight(robot, section))
+
     def terms(self, ctx):
+        """One term h J a = -J v over the contact points' rows, none without points."""
         if ctx.points.count == 0:
             return []
         J = ctx.points.stacked_jacobian()
         return [term(self.name, ctx.dt * J, -J @ ctx.v, self.weight, ctx.vars.a)]
 
 
-class RegularizationObjective:
-    """Small weights on a, tau and gamma so the QP is strictly convex."""
+class RegularizationObjective(Objective):
+    """Small weights on a, tau and gamma so the QP is strictly convex (config/wbc.yaml's
+    ``regularization``)."""
 
     name = 'regularization'
     uses_points = False
+    kernel_slot = 'regularization'
 
-    def __init__(self, weight_a=1e-6, weight_tau=1e-4, weight_gamma=1e-8):
+    def __init__(self, weight_a, weight_tau, weight_gamma):
         self.weights = (weight_a, weight_tau, weight_gamma)
         self._w = {}
 
+    @property
+    def weight(self):
+        """(w_a, w_tau, w_gamma)."""
+        return self.weights
+
     def terms(self, ctx):
+        """One diagonal term (a, tau, gamma) = 0 over the contact-independent prefix of x."""
         vs = ctx.vars
         w = self._w.get(vs.n_fixed)
         if w is None:   # per layout, read-only: the same for every tick
@@ -47,16 +72,19 @@ class RegularizationObjective:
         return [Term(self.name, None, _zeros(vs.n_fixed), w, slice(0, vs.n_fixed))]
 
 
-class ForceRegularizationObjective:
-    """A small weight on the contact forces lambda (strict convexity in every pass)."""
+class ForceRegularizationObjective(Objective):
+    """A small weight on the contact forces lambda (strict convexity in every pass; config/wbc.yaml's
+    ``regularization_lambda``)."""
 
     name = 'regularization_lambda'
     uses_points = True
+    kernel_slot = 'force_regularization'
 
-    def __init__(self, weight=1e-6):
+    def __init__(self, weight):
         self.weight = weight
 
     def terms(self, ctx):
+        """One diagonal term lambda = 0, none without points."""
         if ctx.points.count == 0:
             return []
         return [Term(self.name, None, _zeros(3 * ctx.points.count), float(self.weight),
