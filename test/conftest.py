@@ -46,6 +46,7 @@ def tiny_robot_files(tmp_path):
     """A two-link robot with names unlike the humanoid's: (urdf path, config mapping)."""
     urdf = tmp_path / 'tiny.urdf'
     urdf.write_text(TINY_URDF)
-    config = {'urdf': str(urdf), 'root_link': 'trunk', 'contacts': ['trunk_box', 'sole'],
+    config = {'urdf': str(urdf), 'root_link': 'trunk', 'friction': 0.8,
+              'contacts': ['trunk_box', 'sole'],
               'head_links': [], 'feet': {'only': 'leg'}, 'poses': {'bent': {'hinge': 0.3}}}
     return urdf, config

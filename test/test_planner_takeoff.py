@@ -66,7 +66,8 @@ def test_problem_rejects_a_wrong_reference_shape(spec):
     from rotation_control.planner.trajectory_problem import TrajectoryProblem
     with pytest.raises(PlanningError, match=r'\(11, 18\)'):
         TrajectoryProblem(mass=3.9, duration=0.3, n_steps=10, contact_points=np.zeros((1, 3)),
-                          reference=np.zeros((10, 18)), state_weights=np.ones((11, 18)))
+                          reference=np.zeros((10, 18)), state_weights=np.ones((11, 18)),
+                          friction=0.8)
 
 
 def test_an_infeasible_solver_result_is_a_planning_error(spec):

@@ -9,6 +9,7 @@ import importlib
 
 from rotation_control.config_files import load_yaml
 from rotation_control.errors import unknown_choice
+from rotation_control.sim.backend import DEFAULT_CONTROL_DT
 
 BEHAVIORS = {
     'hold': 'rotation_control.behaviors.hold:HoldBehavior',
@@ -20,7 +21,7 @@ BEHAVIORS = {
 SIMULATORS = ('mujoco', 'lcp')
 
 
-def make_behavior(name, robot, config='behaviors.yaml', dt=1 / 60, sim=None):
+def make_behavior(name, robot, config='behaviors.yaml', dt=DEFAULT_CONTROL_DT, sim=None):
     """Instantiate behavior `name` with its section of the behaviors config.
 
     Args:

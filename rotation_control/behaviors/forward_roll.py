@@ -13,6 +13,7 @@ import pinocchio as pin
 from rotation_control.behaviors.qp_behavior import QpBehavior
 from rotation_control.control.reference_motion import ReferenceMotion
 from rotation_control.control.targets import Targets
+from rotation_control.sim.backend import DEFAULT_CONTROL_DT
 
 ROLL_AXIS = 1  # world y: a forward roll turns about the lateral axis
 
@@ -22,7 +23,7 @@ class ForwardRollBehavior(QpBehavior):
 
     name = 'forward_roll'
 
-    def __init__(self, robot, config, config_file='<config>', dt=1 / 60):
+    def __init__(self, robot, config, config_file='<config>', dt=DEFAULT_CONTROL_DT):
         super().__init__(robot, config, config_file, dt)
         self.motion = ReferenceMotion.load(robot, config.get('motion', 'forward_roll'))
         self.omega = float(config.get('angular_velocity', 3.0))

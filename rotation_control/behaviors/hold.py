@@ -1,13 +1,15 @@
 """`hold`: released from a pose, the robot holds it with joint PD (no balance control)."""
 import numpy as np
 
+from rotation_control.sim.backend import DEFAULT_CONTROL_DT
+
 
 class HoldBehavior:
     """Joint PD on a named pose: tau = kp (q_ref - q) - kd q_dot, clipped to the effort limits."""
 
     name = 'hold'
 
-    def __init__(self, robot, config, config_file='<config>', dt=1 / 60):
+    def __init__(self, robot, config, config_file='<config>', dt=DEFAULT_CONTROL_DT):
         self.robot = robot
         self.pose_name = config.get('pose', 'crouch')
         self.reference = robot.pose(self.pose_name)

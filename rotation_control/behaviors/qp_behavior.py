@@ -3,6 +3,7 @@ import numpy as np
 
 from rotation_control.control.wbc_controller import WholeBodyController, load_config
 from rotation_control.indices import excursion_distance
+from rotation_control.sim.backend import DEFAULT_CONTROL_DT
 
 
 class QpBehavior:
@@ -14,7 +15,7 @@ class QpBehavior:
 
     name = 'qp'
 
-    def __init__(self, robot, config, config_file='<config>', dt=1 / 60):
+    def __init__(self, robot, config, config_file='<config>', dt=DEFAULT_CONTROL_DT):
         self.robot = robot
         self.config = config
         self.controller = WholeBodyController(robot, load_config(config.get('controller'), robot=robot), dt)

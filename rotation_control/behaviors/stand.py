@@ -5,6 +5,7 @@ import numpy as np
 from rotation_control.behaviors.qp_behavior import QpBehavior
 from rotation_control.control.targets import Targets
 from rotation_control.indices import centroidal_state
+from rotation_control.sim.backend import DEFAULT_CONTROL_DT
 
 
 class StandBehavior(QpBehavior):
@@ -12,7 +13,7 @@ class StandBehavior(QpBehavior):
 
     name = 'stand'
 
-    def __init__(self, robot, config, config_file='<config>', dt=1 / 60):
+    def __init__(self, robot, config, config_file='<config>', dt=DEFAULT_CONTROL_DT):
         super().__init__(robot, config, config_file, dt)
         self.pose_name = config.get('pose', 'stand')
         self.pose = robot.pose(self.pose_name)

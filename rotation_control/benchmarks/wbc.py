@@ -54,7 +54,7 @@ def run(args):
     runner.reset()
     controller = behavior.controller
     if args.loop_solver:
-        controller.solver = make_solver(args.loop_solver)
+        controller.solver = make_solver(args.loop_solver, controller.config)
     in_loop = f'{controller.solver.name}_warm'
     stage_names = ('indices', 'targets', 'context', 'build', 'solve', 'select', 'output')
     stages = {name: [] for name in stage_names + ('tick',)}
@@ -89,7 +89,7 @@ def run(args):
                                                  for k, v in stages.items() if k != 'tick'}}
     # What the controller's solver got: the torque-free QPs (or the full ones, if configured so).
     solved = [p for p in problems if p is not None]
-    solvers = {'proxqp_cold': ProxQpSolver(),
+    solvers = {'proxqp_cold': ProxQpSolver(controller.config),
                'proxqp_sparse': ProxQpSparseSolver()}
     for name in filter(None, args.solvers.split(',')):
         solvers[name] = QpSolversSolver(name)
@@ -98,7 +98,8 @@ def run(args):
         times = []
         for problem in solved:
             if name == 'proxqp_cold':
-                solver = ProxQpSolver()  # a fresh workspace: no warm start, allocation included
+                # a fresh workspace: no warm start, allocation included
+                solver = ProxQpSolver(controller.config)
             t0 = time.perf_counter()
             solver.solve(problem)
             times.append(time.perf_counter() - t0)
@@ -109,7 +110,7 @@ def run(args):
     if controller.eliminate_torques:
         replays['proxqp_warm_replay_with_tau'] = [p.full for p in solved]
     for name, qps in replays.items():
-        warm, times = ProxQpSolver(), []
+        warm, times = ProxQpSolver(controller.config), []
         for problem in qps:
             t0 = time.perf_counter()
             warm.solve(problem)

@@ -75,7 +75,7 @@ class RobotModel:
         self.velocity_limit = np.array(self.model.velocityLimit[BASE_DOFS:])
         self.lower = np.array(self.model.lowerPositionLimit[7:])
         self.upper = np.array(self.model.upperPositionLimit[7:])
-        self.friction = float(config.get('friction', 0.8))
+        self.friction = float(require(config, 'friction', config_file, 'Coulomb coefficient mu [-]'))
         self.gravity = np.array(self.model.gravity.linear)
         self.root_link = config.get('root_link', self.model.frames[self.model.getFrameId(
             self.model.names[1])].name)

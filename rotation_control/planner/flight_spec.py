@@ -92,7 +92,7 @@ class FlightSpec:
                  for s in ('takeoff', 'landing')}
         bounds = entry.get('com_distance')
         return cls(name=name, solver=solver, integrator=integrator,
-                   friction=float(entry.get('friction', 0.8)),
+                   friction=float(require(entry, 'friction', where)),
                    com_distance=None if bounds is None else tuple(float(b) for b in bounds),
                    durations=durations, steps=steps,
                    splines=dict(require(entry, 'splines', where)),

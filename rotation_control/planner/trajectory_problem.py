@@ -58,13 +58,13 @@ class TrajectoryProblem:
     contact_points: np.ndarray
     reference: np.ndarray
     state_weights: np.ndarray
+    friction: float
     force_points: int = 8
     radii_points: int = 6
     rotation_points: int = 6
     force_weight: float = 1e-4
     radii_rate_weight: float = 1.0
     rotation_rate_weight: float = 0.1
-    friction: float = 0.8
     support: np.ndarray = field(default_factory=lambda: np.zeros(3))
     com_distance: tuple = None
     integrator: str = 'hermite_simpson'
