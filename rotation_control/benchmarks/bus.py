@@ -13,7 +13,7 @@ from pathlib import Path
 from rotation_control.benchmarks.timing import summarize
 from rotation_control.servo import wire_time
 from rotation_control.servo.bus_io import BusIO
-from rotation_control.servo.control_table import READ_BLOCK, TABLE
+from rotation_control.servo.control_table import CURRENT_WRITE_BLOCK, READ_BLOCK
 from rotation_control.servo.emulator_process import EmulatorProcess
 from rotation_control.servo.protocol import le
 
@@ -63,7 +63,7 @@ def measure(config, n, baudrate, repeat):
 
             def tick():
                 bus.sync_read(ids, address, length, fast=True)
-                bus.sync_write(TABLE['goal_current'].address, 2, goal)
+                bus.sync_write(*CURRENT_WRITE_BLOCK, goal)
 
             for k in range(repeat + 10):
                 t0 = time.perf_counter()

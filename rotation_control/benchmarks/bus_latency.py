@@ -45,7 +45,7 @@ def run(args):
     """Measure; return the distribution [ms] and the misses at each threshold."""
     from rotation_control.servo.bus_io import BusIO, TransferError
     from rotation_control.servo.config import load_bus_config
-    from rotation_control.servo.control_table import READ_BLOCK
+    from rotation_control.servo.control_table import CURRENT_WRITE_BLOCK, READ_BLOCK
     from rotation_control.servo.protocol import le
     from rotation_control.validation import number
     seconds = number(args.seconds, '--seconds', above=0.0, unit='s')
@@ -80,7 +80,7 @@ def run(args):
                 except TransferError:
                     failures += 1
                     bus.clear()
-                bus.sync_write(102, 2, goal)
+                bus.sync_write(*CURRENT_WRITE_BLOCK, goal)
                 slot += 1.0 / rate
                 time.sleep(max(0.0, slot - time.perf_counter()))
             bus.close()

@@ -27,7 +27,6 @@ import json
 import threading
 import time
 
-import numpy as np
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 from rosgraph_msgs.msg import Clock
@@ -39,50 +38,17 @@ from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
 from rotation_control.nodes.commands import (CommandRejected, check_tick, parse_command,
                                              parse_gains, safe_torque)
-from rotation_control.nodes.runtime import Parameters, diagnostic_array
+from rotation_control.nodes.free_running_loop import FreeRunningLoop
+from rotation_control.nodes.hardware_parameters import PARAMETERS, check_parameter
+from rotation_control.nodes.hardware_reporting import HardwareReporting
+from rotation_control.nodes.runtime import Parameters
 
-BACKENDS = ('mujoco', 'lcp', 'dynamixel')
-PARAMETERS = {  # name: (default, description with units)
-    'backend': ('mujoco', 'mujoco | lcp (simulators) | dynamixel (the servo bus)'),
-    'robot': ('humanoid', 'robot: a name (humanoid, hc1) or the path of a robot config YAML'),
-    'behavior': ('hold', 'behavior whose initial state the simulator starts in'),
-    'control_rate': (60.0, 'control rate [Hz]'),
-    'lockstep': (True, 'simulation only: step when the command for the tick has arrived'),
-    'command_timeout': (0.25, 'lockstep: wall time to wait for a command [s]'),
-    'stale_ticks': (3, 'free-running: a command is used for at most this many ticks'),
-    'arm_ticks': (1, 'servo bus: commands in time (for the last reading) in a row before the '
-                     'first is written'),
-    'safe_damping': (0.5, 'safe command tau = -d q_dot, d [N m s/rad]'),
-    'publish_ground_truth': (True, 'simulation: publish /ground_truth/odom and contacts'),
-    'publish_robot_description': (True, "latch the URDF on /robot_description (off where a "
-                                  "robot_state_publisher of one's own does)"),
-    'odom_frame': ('odom', 'world frame id (REP-105)'),
-    'base_frame': ('base_link', 'floating-base frame id'),
-    'imu_frame': ('base_link', 'frame id of /imu/data'),
-    'servo_config': ('servos.yaml', 'dynamixel: bus config'),
-    'port': ('', 'dynamixel: serial port, overrides the bus config when set'),
-    'configure_attempts': (2, 'dynamixel: bring-ups tried (port opened anew each time)'),
-    'baudrate': (0, 'dynamixel: baud rate [bit/s], overrides the bus config when non-zero'),
-    'operating_mode': ('', "dynamixel: every servo's operating mode, current | "
-                           "current_based_position, overriding the bus config when set"),
-    'diagnostics_period': (1.0, 'period of /diagnostics [s]'),
-    'realtime_priority': (0, 'free-running: SCHED_FIFO priority of the loop thread (0: normal)'),
-    'stats_path': ('', 'write tick statistics (JSON) here at shutdown when set'),
-    'autostart': (True, 'configure and activate on start (as a lifecycle manager would)'),
-    'perturb': ('', 'simulation: perturbation spec of the plant, YAML file or inline YAML '
-                    "(docs/perturbations.md); '' = none"),
-    'start_after': ('', 'comma-separated node names whose /joint_states subscriptions the first '
-                        "tick waits for (a recorder loses no tick); '' = none"),
-    'start_timeout': (10.0, 'start_after: wall time to wait for them before starting anyway [s]'),
-}
-
-
-class HardwareInterface(LifecycleNode):
+class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
     """The robot behind /joint_states, /imu/data, /clock and /joint_commands."""
 
     def __init__(self, **kwargs):
         super().__init__('hardware_interface', **kwargs)
-        self.p = Parameters(self, PARAMETERS, check=_check)   # self.p(name): floats as floats
+        self.p = Parameters(self, PARAMETERS, check=check_parameter)   # self.p(name): floats as floats
         self._validate_all()
         self.group = MutuallyExclusiveCallbackGroup()
         self.robot = self.plant = None
@@ -104,7 +70,7 @@ class HardwareInterface(LifecycleNode):
     # -- parameters ----------------------------------------------------------------------------
     def _validate_all(self):
         for name in PARAMETERS:
-            problem = _check(name, self.p(name))
+            problem = check_parameter(name, self.p(name))
             if problem:
                 raise RotationControlError(f'hardware_interface: {problem}')
 
@@ -377,203 +343,6 @@ class HardwareInterface(LifecycleNode):
                 c = self.plant.contact_forces()
                 return cv.contact_forces(ns, c.names, c.forces, frame)
             qos.publish_if_heard(self.contacts_pub, contacts)
-
-    # -- free-running --------------------------------------------------------------------------
-    def _free_run(self):
-        """Fixed-rate loop: tick k is due to finish by its start slot + one period; a tick that
-        finishes later is a deadline miss, and the schedule restarts from its end (no burst)."""
-        period = self.dt
-        self.tick_durations = collections.deque(maxlen=100000)
-        self._set_realtime(self.p('realtime_priority'))
-        if self.plant.simulated:
-            self._publish_tick()
-        slot = time.perf_counter()
-        while self.active:
-            time.sleep(max(0.0, slot - time.perf_counter()))
-            start = time.perf_counter()
-            try:
-                self._free_tick(period)
-            except Exception as exc:    # a bug, not a bus fault (the driver never raises those)
-                self.loop_error = f'{type(exc).__name__}: {exc}'
-                self.get_logger().error(f'control loop stopped: {self.loop_error}')
-                self.publish_diagnostics()
-                raise
-            end = time.perf_counter()
-            self.tick_durations.append(end - start)
-            self.counts['loop_ticks'] += 1
-            slot += period
-            if end > slot:
-                self.counts['deadline_misses'] += 1
-                slot = end
-
-    def _set_realtime(self, priority):
-        """Run the calling thread (the loop) under SCHED_FIFO at `priority`, if allowed."""
-        if priority <= 0:
-            return
-        import os
-        try:
-            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(int(priority)))
-            self.get_logger().info(f'control loop at SCHED_FIFO priority {priority}')
-        except (AttributeError, PermissionError, OSError) as exc:
-            self.get_logger().warning(f'cannot run the loop at SCHED_FIFO {priority} ({exc}); '
-                                      'deadlines may be missed under load (needs CAP_SYS_NICE '
-                                      'or an rtprio limit)')
-
-    def _free_tick(self, period):
-        with self._lock:
-            cmd = self._latest
-        tick_ns = None if self.reading is None else self.reading.stamp_ns
-        age = None if cmd is None or tick_ns is None else round(
-            (tick_ns - cmd.stamp_ns) * 1e-9 / period)
-        if age is not None and 0 <= age < self.p('stale_ticks'):
-            tau, position, velocity, source = cmd.tau, cmd.position, cmd.velocity, 'controller'
-        else:   # the safe command: damping torques; for position loops, here at rest
-            tau = position = velocity = None
-            if self.reading is not None:
-                tau = self._safe()
-                position = np.clip(self.reading.q, self.robot.lower, self.robot.upper)
-                velocity = np.zeros(self.robot.na)
-            source = 'safe'
-        if not self.plant.simulated:
-            self._in_time = self._in_time + 1 if age == 0 else 0
-            self.armed = self.armed or self._in_time >= self.p('arm_ticks')
-            if not self.armed:
-                tau = position = velocity = None   # arming: only read; the servos keep
-                #                                    torque-on's goal
-                source = 'arming'
-        if self.reading is not None and source != 'arming' and (
-                self.seen_command or source == 'controller'):
-            self._note_source(source, age if age is not None else 0)
-        if self.plant.simulated:
-            self._apply(tau, source)
-            self._publish_tick()
-        else:
-            self.counts[f'ticks_{source}'] += 1
-            if source == 'controller':
-                self.counts[f'command_age_{age}'] += 1
-            with self._lock:
-                gains = self.gains
-            self.plant.tick(tau, position, velocity, gains)
-            self.tick += 1
-            self._watch_driver_state()
-            self.reading = self.plant.reading()
-            if self.reading is not None:
-                self._publish_servo_tick()
-
-    def _watch_driver_state(self):
-        """On entering or leaving the driver's safe state, publish /diagnostics at once; the
-        ERROR of a safe state is latched until published (one shorter than the diagnostics
-        period still shows)."""
-        state = self.plant.driver.state.value
-        previous, self._driver_state = getattr(self, '_driver_state', state), state
-        if state == previous:
-            return
-        if state == 'safe':
-            self.counts['driver_safe_entries'] += 1
-            self._latched = ('error', f'servo bus: safe {self.plant.driver.last_error}')
-        self.publish_diagnostics()
-
-    def _publish_servo_tick(self):
-        r = self.reading
-        self._published_at = time.perf_counter()
-        self.joint_pub.publish(cv.joint_state(r.stamp_ns, self.robot.joint_names, r.q, r.v, r.tau))
-
-    # -- reporting -----------------------------------------------------------------------------
-    def figures(self):
-        """Counters and timing figures as plain data (for /diagnostics and the stats file)."""
-        out = {'backend': self.p('backend'), 'mode': 'lockstep' if self.lockstep else 'free',
-               'ticks': self.tick, 'command_source': self.source}
-        out.update(sorted(self.counts.items()))
-        if self.seen_command and self.reading is not None:
-            wall = time.perf_counter() - self.wall_start
-            sim = (self.reading.stamp_ns - self.sim_start) * 1e-9
-            out['real_time_factor'] = sim / max(wall, 1e-9)
-        if self.latency:
-            lat = np.asarray(self.latency) * 1e3
-            out['pipeline_latency_median_ms'] = float(np.median(lat))
-            out['pipeline_latency_p99_ms'] = float(np.percentile(lat, 99))
-        if not self.lockstep and self.counts['loop_ticks']:
-            out['deadline_miss_rate'] = self.counts['deadline_misses'] / self.counts['loop_ticks']
-        if self.plant is not None and not self.plant.simulated:
-            out['driver'] = json.dumps(self.plant.driver.status(), default=str)
-        return out
-
-    def publish_diagnostics(self):
-        """One /diagnostics status: level WARN on the safe command, ERROR in a driver fault."""
-        if self.robot is None:
-            return
-        figures = self.figures()
-        level, message = 'ok', 'controller commands applied'
-        if self.source == 'safe':
-            level, message = 'warn', 'no valid command: safe command (joint damping) applied'
-        elif self.source == 'none':
-            message = ('waiting for the first command' if self.armed or not self.seen_command
-                       else f"arming: {self._in_time}/{self.p('arm_ticks')} commands in time")
-        if self.loop_error:
-            level, message = 'error', f'control loop stopped: {self.loop_error}'
-        elif self.plant is not None and not self.plant.simulated:
-            status = self.plant.driver.status()
-            if status['level'] != 'ok':
-                level = status['level']
-                message = f"servo bus: {status['state']} {status['last_error']}"
-        latched, self._latched = getattr(self, '_latched', None), None
-        if latched is not None and level != 'error':
-            level, message = latched[0], f'{latched[1]} (latched; now: {message})'
-        stamp = cv.stamp(self.reading.stamp_ns) if self.reading is not None else cv.stamp(0)
-        self.diag_pub.publish(diagnostic_array(stamp, 'hardware_interface: commands',
-                                               self.p('backend'), level, message, figures))
-
-    def _write_stats(self):
-        path = self.p('stats_path') if self.robot is not None else ''
-        if not path:
-            return
-        figures = self.figures()
-        figures.pop('driver', None)
-        if self.latency:
-            figures['pipeline_latency_ms'] = [round(x * 1e3, 4) for x in self.latency]
-        if self.step_walls:
-            figures['step_wall_s'] = [round(x, 6) for x in self.step_walls]
-        durations = getattr(self, 'tick_durations', None)
-        if durations:
-            figures['tick_duration_ms'] = [round(x * 1e3, 4) for x in durations]
-        from rotation_control.nodes.runtime import end_reason
-        figures['end_reason'] = end_reason(self.loop_error)
-        figures['sim_time'] = self.tick * getattr(self, 'dt', 0.0)
-        figures['wall_time'] = time.monotonic() - self._created
-        import os
-        tmp = f'{path}.tmp'      # written whole, then renamed: a reader never sees half a file
-        with open(tmp, 'w') as f:
-            json.dump(figures, f)
-        os.replace(tmp, path)
-
-
-def _check(name, value):
-    """Problem with a parameter value, or ''."""
-    if name == 'backend' and value not in BACKENDS:
-        return f"backend '{value}' is not one of {', '.join(BACKENDS)}"
-    if name in ('control_rate', 'command_timeout', 'diagnostics_period') and not value > 0:
-        return f'{name} must be > 0, got {value}'
-    if name == 'realtime_priority' and not 0 <= value <= 99:
-        return f'realtime_priority must be within 0..99, got {value}'
-    if name in ('arm_ticks', 'configure_attempts') and value < 1:
-        return f'{name} must be >= 1, got {value}'
-    if name == 'stale_ticks' and value < 1:
-        return f'stale_ticks must be >= 1, got {value}'
-    if name == 'operating_mode' and value not in ('', 'current', 'current_based_position'):
-        return (f"operating_mode '{value}' is not one of current, current_based_position "
-                "('' keeps the bus config's)")
-    if name == 'perturb' and value:
-        from rotation_control.sim.perturbation_spec import PerturbationSpec
-        try:
-            PerturbationSpec.parse(value)
-        except RotationControlError as exc:
-            return str(exc)
-    if name == 'safe_damping' and value < 0:
-        return f'safe_damping must be >= 0 N m s/rad, got {value}'
-    if name == 'start_timeout' and not value > 0:
-        return f'start_timeout must be > 0 s, got {value}'
-    return ''
-
 
 def _autostart(node):
     """Configure and activate unless ``autostart`` is false; 1 when a transition failed."""

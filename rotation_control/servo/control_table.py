@@ -89,12 +89,32 @@ TABLE = {item.name: item for item in ITEMS}
 BY_ADDRESS = {item.address: item for item in ITEMS}
 TABLE_SIZE = 147          # bytes 0..146 are emulated; indirect addresses are not
 
+
+
+def block(first, last=None):
+    """(address, length) of the items `first` .. `last` (`first` alone when `last` is None),
+    for a (Sync) Read or Write of consecutive items by name."""
+    start, end = TABLE[first], TABLE[last or first]
+    return start.address, end.address + end.size - start.address
+
+
+def within(span, name):
+    """The bytes of item `name` within the data of a block `span` = (address, length), a slice."""
+    item = TABLE[name]
+    start = item.address - span[0]
+    if start < 0 or start + item.size > span[1]:
+        raise ValueError(f'{name} ({item.address}..{item.address + item.size - 1}) is not in the '
+                         f'block {span[0]}..{span[0] + span[1] - 1}')
+    return slice(start, start + item.size)
+
+
 # Per-tick blocks: one read of present current..position, one write per operating mode.
-READ_BLOCK = (TABLE['present_current'].address, 10)          # 126..135
-CURRENT_WRITE_BLOCK = (TABLE['goal_current'].address, 2)     # 102..103
+READ_BLOCK = block('present_current', 'present_position')          # 126..135
+CURRENT_WRITE_BLOCK = block('goal_current')                         # 102..103
 # goal current (the current limit in current-based position mode) .. goal position: 102..119,
 # with goal velocity and the profile left at 0 (no profile).
-POSITION_WRITE_BLOCK = (TABLE['goal_current'].address, 18)
+POSITION_WRITE_BLOCK = block('goal_current', 'goal_position')
+GAINS_WRITE_BLOCK = block('position_d_gain', 'position_p_gain')    # 80..85: D, I, P
 
 TICKS_PER_REV = 4096
 CENTER_TICKS = 2048

@@ -16,10 +16,7 @@ the bus has answered `fault_ticks` ticks in a row it brings the servos back up f
 positions. :meth:`status` returns counters and state as plain data for ``/diagnostics``.
 """
 import collections
-import enum
-import glob
 import logging
-import os
 import time
 from dataclasses import dataclass
 
@@ -27,25 +24,21 @@ import numpy as np
 
 from rotation_control.errors import ServoError
 from rotation_control.servo import units
+from rotation_control.servo.bring_up import USB_SERIAL_SYSFS, BringUp
 from rotation_control.servo.bus_io import BusIO, TransferError
 from rotation_control.servo.commands import (CommandError, check_command, encode_currents,
                                              encode_gains, encode_positions, servo_goal_angles)
-from rotation_control.servo.control_table import (READ_BLOCK, TABLE, FAULT_NAMES, HardwareError,
-                                                  OperatingMode)
+from rotation_control.servo.control_table import (CURRENT_WRITE_BLOCK, FAULT_NAMES,
+                                                  GAINS_WRITE_BLOCK, POSITION_WRITE_BLOCK,
+                                                  READ_BLOCK, HardwareError, OperatingMode, block,
+                                                  within)
+from rotation_control.servo.driver_status import DriverStatus, State
 from rotation_control.servo.protocol import from_le
 
 LOG = logging.getLogger(__name__)
-USB_SERIAL_SYSFS = '/sys/bus/usb-serial/devices'
-
-
-class State(enum.Enum):
-    """Lifecycle state of the driver."""
-
-    UNCONFIGURED = 'unconfigured'
-    INACTIVE = 'inactive'
-    ACTIVE = 'active'
-    SAFE = 'safe'
-    FINALIZED = 'finalized'
+# where each item lies in the per-tick read block
+_CURRENT, _VELOCITY, _POSITION = (within(READ_BLOCK, name) for name in (
+    'present_current', 'present_velocity', 'present_position'))
 
 
 @dataclass(frozen=True)
@@ -69,8 +62,11 @@ class TickResult:
     reason: str = ''
 
 
-class ServoDriver:
+class ServoDriver(BringUp, DriverStatus):
     """Drive the servos of `config` (a BusConfig) through dynamixel-sdk.
+
+    Bring-up and torque on/off are :class:`~rotation_control.servo.bring_up.BringUp`'s, the
+    /diagnostics status :class:`~rotation_control.servo.driver_status.DriverStatus`'s.
 
     `usb_sysfs` is where USB serial adapters expose ``latency_timer`` (a parameter for tests).
     """
@@ -147,101 +143,6 @@ class ServoDriver:
             raise ServoError(f'cannot {action} the servo driver in state {self.state.value}; '
                              f'it must be {" or ".join(s.value for s in states)}')
 
-    def _open(self):
-        timeout_ms = self.settings.timeout * 1e3
-        try:
-            self.bus = BusIO(self.config.port, self.config.baudrate, timeout_ms)
-        except TransferError as exc:
-            raise ServoError(f'{exc}; is the adapter plugged in and the path right?') from exc
-
-    def _check_servos(self):
-        problems = []
-        for joint in self.joints:
-            if self.bus is None:
-                return problems + [f'serial port {self.config.port} lost during bring-up']
-            try:
-                number, firmware = self._retrying(lambda: self.bus.ping(joint.id))
-            except ServoError as exc:
-                problems.append(f'servo {joint.id} ({joint.name}) does not answer: {exc}')
-                continue
-            self.firmware[joint.id] = firmware
-            if number != joint.model.model_number:
-                # A late reply to an earlier, retried transfer can pose as this one's answer:
-                # drop what is buffered and read the Model Number item itself before judging.
-                try:
-                    self.bus.clear()
-                    number = self._retrying(lambda: self.bus.read(joint.id, 'model_number'))
-                except ServoError:
-                    pass
-            if number != joint.model.model_number:
-                problems.append(f'servo {joint.id} ({joint.name}) is model number {number}, '
-                                f'the config says {joint.model.name} '
-                                f'({joint.model.model_number})')
-            if firmware < joint.model.min_firmware:
-                problems.append(f'servo {joint.id} ({joint.name}) runs firmware {firmware}, '
-                                f'at least {joint.model.min_firmware} is needed')
-        self.fast_read = not problems and all(
-            self.firmware[j.id] >= j.model.fast_read_firmware for j in self.joints)
-        return problems
-
-    def _clear_hardware_errors_at_bring_up(self):
-        """Reboot servos that report a hardware error; refuse bring-up if it stays."""
-        for joint in self.joints:
-            bits = self._retrying(lambda: self.bus.read(joint.id, 'hardware_error_status'))
-            if not bits:
-                continue
-            self.counters['hardware_errors'] += 1
-            self._retrying(lambda: self.bus.reboot(joint.id))
-            self.counters['reboots'] += 1
-            time.sleep(self.settings.timeout)
-            bits = self._retrying(lambda: self.bus.read(joint.id, 'hardware_error_status'))
-            if bits:
-                self.bus.close()
-                raise ServoError(f'servo {joint.id} ({joint.name}) reports {HardwareError(bits)!r}'
-                                 ' even after a reboot; check load, temperature and supply')
-
-    def _write_settings(self):
-        """Torque off, then operating mode, current limit, return delay 0 (EEPROM)."""
-        for joint in self.joints:
-            for name, value in (('torque_enable', 0), ('return_delay_time', 0),
-                                ('operating_mode', int(joint.mode)),
-                                ('current_limit', joint.model.current_limit)):
-                self._retrying(lambda: self.bus.write(joint.id, name, value))
-
-    def _check_latency_timer(self):
-        device = os.path.basename(os.path.realpath(self.config.port))
-        for path in glob.glob(os.path.join(self.usb_sysfs, device, 'latency_timer')):
-            try:
-                latency = float(open(path).read().strip())
-            except (OSError, ValueError):
-                continue
-            if latency > self.settings.latency_timer_max:
-                message = (f'USB latency timer of {device} is {latency:g} ms (> '
-                           f'{self.settings.latency_timer_max:g} ms): every reply waits that long;'
-                           f' fix with: echo 1 | sudo tee {path}')
-                self.warnings.append(message)
-                LOG.warning(message)
-
-    def _torque_on_from_present(self):
-        self._gains_written = None        # a recovery may follow a reboot (gains back to default)
-        reading, ticks = self._read_state()
-        self.reading = reading
-        if any(j.mode == OperatingMode.CURRENT_BASED_POSITION for j in self.joints):
-            # position joints hold the present angle; any current-mode joint gets 0 current
-            hold = encode_positions(np.zeros(len(self.joints)), reading.q, ticks, self.joints)
-            self.bus.sync_write(102, 18, hold)
-        else:
-            self.bus.sync_write(102, 2, encode_currents(np.zeros(len(self.joints)), self.joints))
-        self.bus.sync_write(TABLE['torque_enable'].address, 1, {i: b'\x01' for i in self.ids})
-        enabled = self._retrying(lambda: self.bus.sync_read(
-            self.ids, TABLE['torque_enable'].address, 1, self.fast_read))
-        off = [i for i, b in enabled.items() if b[0] != 1]
-        if off:
-            raise ServoError(f'servos {off} refused torque on (hardware error shutdown?)')
-
-    def _torque_off(self):
-        self.bus.sync_write(TABLE['torque_enable'].address, 1, {i: b'\x00' for i in self.ids})
-
     # ----- per tick --------------------------------------------------------------------------
     def tick(self, command=None):
         """One control period: read the joints, check hardware errors now and then, write
@@ -269,12 +170,12 @@ class ServoDriver:
         address, length = READ_BLOCK
         data = self._retrying(lambda: self.bus.sync_read(self.ids, address, length,
                                                          self.fast_read))
-        ticks = {i: from_le(d[6:10], signed=True) for i, d in data.items()}
+        ticks = {i: from_le(d[_POSITION], signed=True) for i, d in data.items()}
         q, v, tau = (np.empty(len(self.joints)) for _ in range(3))
         for k, j in enumerate(self.joints):
             d = data[j.id]
-            tau[k] = units.current_to_torque(from_le(d[0:2], True), j.model, j.direction)
-            v[k] = units.velocity_to_rad_s(from_le(d[2:6], True), j.direction)
+            tau[k] = units.current_to_torque(from_le(d[_CURRENT], True), j.model, j.direction)
+            v[k] = units.velocity_to_rad_s(from_le(d[_VELOCITY], True), j.direction)
             q[k] = units.ticks_to_rad(ticks[j.id], j.direction, j.offset)
         for a in (q, v, tau):
             a.setflags(write=False)
@@ -301,8 +202,9 @@ class ServoDriver:
                     raise
 
     def _check_hardware_errors(self):
-        address = TABLE['hardware_error_status'].address
-        data = self._retrying(lambda: self.bus.sync_read(self.ids, address, 1, self.fast_read))
+        address, length = block('hardware_error_status')
+        data = self._retrying(lambda: self.bus.sync_read(self.ids, address, length,
+                                                         self.fast_read))
         errors = {i: HardwareError(d[0]) for i, d in data.items() if d[0]}
         for servo_id, bits in errors.items():
             if self.hardware_errors.get(servo_id) != bits:
@@ -336,10 +238,10 @@ class ServoDriver:
                 if command.has_gains:
                     self._write_gains(command.kp, command.kd)
                 payload = encode_positions(tau, servo_goal_angles(command), ticks, self.joints)
-                self._retrying(lambda: self.bus.sync_write(102, 18, payload))
+                self._retrying(lambda: self.bus.sync_write(*POSITION_WRITE_BLOCK, payload))
             else:
-                self._retrying(lambda: self.bus.sync_write(102, 2, encode_currents(tau,
-                                                                                    self.joints)))
+                payload = encode_currents(tau, self.joints)
+                self._retrying(lambda: self.bus.sync_write(*CURRENT_WRITE_BLOCK, payload))
         except TransferError as exc:
             return self._failed_tick(exc.kind)
         self.counters['commands_written'] += 1
@@ -356,7 +258,7 @@ class ServoDriver:
                     if j.mode == OperatingMode.CURRENT_BASED_POSITION]
         payload = encode_gains([kp[k] for k in position], [kd[k] for k in position],
                                [self.joints[k] for k in position])
-        self._retrying(lambda: self.bus.sync_write(TABLE['position_d_gain'].address, 6, payload))
+        self._retrying(lambda: self.bus.sync_write(*GAINS_WRITE_BLOCK, payload))
         self._gains_written = (np.array(kp, dtype=float), np.array(kd, dtype=float))
         self.counters['gain_writes'] += 1
 
@@ -394,13 +296,13 @@ class ServoDriver:
     def _hold(self, reading):
         mode = int(OperatingMode.CURRENT_BASED_POSITION)
         modes = {i: bytes([mode]) for i in self.ids}
-        self.bus.sync_write(TABLE['operating_mode'].address, 1, modes)
+        self.bus.sync_write(*block('operating_mode'), modes)
         ticks = {j.id: units.rad_to_ticks(q, j.direction, j.offset)
                  for j, q in zip(self.joints, reading.q)}
         hold_joints = [_as_position_joint(j) for j in self.joints]
-        self.bus.sync_write(102, 18, encode_positions(np.zeros(len(self.joints)), reading.q,
-                                                      ticks, hold_joints))
-        self.bus.sync_write(TABLE['torque_enable'].address, 1, {i: b'\x01' for i in self.ids})
+        self.bus.sync_write(*POSITION_WRITE_BLOCK, encode_positions(
+            np.zeros(len(self.joints)), reading.q, ticks, hold_joints))
+        self.bus.sync_write(*block('torque_enable'), {i: b'\x01' for i in self.ids})
 
     def _drop_port(self):
         if self.bus is not None:
@@ -465,57 +367,6 @@ class ServoDriver:
             pass
         self._good_ticks = 0
 
-    # ----- diagnostics -----------------------------------------------------------------------
-    def status(self):
-        """Plain-data status for /diagnostics: state, `level` ('ok', 'warn', 'error'; see
-        :meth:`_level`), counters since start, the last `warn_window`'s faults, hardware errors
-        by servo, the last error, warnings."""
-        return {
-            'state': self.state.value,
-            'level': self._level(),
-            'port': self.config.port,
-            'baudrate': self.config.baudrate,
-            'fast_read': self.fast_read,
-            'port_open': self.bus is not None,
-            'counters': dict(self.counters),
-            'hardware_errors': {i: [k for k, b in FAULT_NAMES.items() if bits & b]
-                                for i, bits in self.hardware_errors.items()},
-            'failed_ticks_in_row': self._failed_ticks,
-            'recent_faults': self.recent_faults(),
-            'last_error': self.last_error,
-            'warnings': list(self.warnings),
-        }
-
-    def _event(self, kind):
-        now = self.clock()
-        self._recent.append((now, kind))
-        self._forget_before(now - self.settings.warn_window)   # bounded without status calls
-
-    def _forget_before(self, horizon):
-        while self._recent and self._recent[0][0] < horizon:
-            self._recent.popleft()
-
-    def recent_faults(self):
-        """Failed ticks, refused commands and retried transfers of the last `warn_window` s,
-        by kind."""
-        self._forget_before(self.clock() - self.settings.warn_window)
-        return dict(collections.Counter(kind for _, kind in self._recent))
-
-    def _level(self):
-        """'error' in the safe state; 'warn' with warnings, after a hardware error (until the
-        driver is made again), for `warn_window` after a failed tick or a refused command, and
-        while more than `warn_retries` retried transfers fall within that window; else 'ok'.
-
-        A transfer that one retry recovered leaves the tick intact (it is counted): a bus that
-        drops a reply now and then is healthy, one that does it every second is not."""
-        if self.state == State.SAFE:
-            return 'error'
-        recent = self.recent_faults()
-        if (self.warnings or self.counters['hardware_errors'] or self.counters['reboots']
-                or recent.get('failed_tick') or recent.get('rejected')
-                or recent.get('retry', 0) > self.settings.warn_retries):
-            return 'warn'
-        return 'ok'
 
 
 def _as_position_joint(joint):

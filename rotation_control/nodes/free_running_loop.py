@@ -1,0 +1,116 @@
+"""The free-running control loop of the `hardware_interface` node (hardware, or ``lockstep:
+false``): a fixed-rate loop with deadline accounting that applies the newest valid command, or
+the safe command, each tick; on the servo bus it arms first (see the node's module doc).
+
+A mixin of :class:`~rotation_control.nodes.hardware_interface.HardwareInterface`: it uses the
+node's plant, parameters, publishers and counters.
+"""
+import collections
+import time
+
+import numpy as np
+
+from rotation_control.nodes import conversions as cv
+
+
+class FreeRunningLoop:
+    """The loop thread's ticks of the hardware interface."""
+
+    def _free_run(self):
+        """Fixed-rate loop: tick k is due to finish by its start slot + one period; a tick that
+        finishes later is a deadline miss, and the schedule restarts from its end (no burst)."""
+        period = self.dt
+        self.tick_durations = collections.deque(maxlen=100000)
+        self._set_realtime(self.p('realtime_priority'))
+        if self.plant.simulated:
+            self._publish_tick()
+        slot = time.perf_counter()
+        while self.active:
+            time.sleep(max(0.0, slot - time.perf_counter()))
+            start = time.perf_counter()
+            try:
+                self._free_tick(period)
+            except Exception as exc:    # a bug, not a bus fault (the driver never raises those)
+                self.loop_error = f'{type(exc).__name__}: {exc}'
+                self.get_logger().error(f'control loop stopped: {self.loop_error}')
+                self.publish_diagnostics()
+                raise
+            end = time.perf_counter()
+            self.tick_durations.append(end - start)
+            self.counts['loop_ticks'] += 1
+            slot += period
+            if end > slot:
+                self.counts['deadline_misses'] += 1
+                slot = end
+
+    def _set_realtime(self, priority):
+        """Run the calling thread (the loop) under SCHED_FIFO at `priority`, if allowed."""
+        if priority <= 0:
+            return
+        import os
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(int(priority)))
+            self.get_logger().info(f'control loop at SCHED_FIFO priority {priority}')
+        except (AttributeError, PermissionError, OSError) as exc:
+            self.get_logger().warning(f'cannot run the loop at SCHED_FIFO {priority} ({exc}); '
+                                      'deadlines may be missed under load (needs CAP_SYS_NICE '
+                                      'or an rtprio limit)')
+
+    def _free_tick(self, period):
+        with self._lock:
+            cmd = self._latest
+        tick_ns = None if self.reading is None else self.reading.stamp_ns
+        age = None if cmd is None or tick_ns is None else round(
+            (tick_ns - cmd.stamp_ns) * 1e-9 / period)
+        if age is not None and 0 <= age < self.p('stale_ticks'):
+            tau, position, velocity, source = cmd.tau, cmd.position, cmd.velocity, 'controller'
+        else:   # the safe command: damping torques; for position loops, here at rest
+            tau = position = velocity = None
+            if self.reading is not None:
+                tau = self._safe()
+                position = np.clip(self.reading.q, self.robot.lower, self.robot.upper)
+                velocity = np.zeros(self.robot.na)
+            source = 'safe'
+        if not self.plant.simulated:
+            self._in_time = self._in_time + 1 if age == 0 else 0
+            self.armed = self.armed or self._in_time >= self.p('arm_ticks')
+            if not self.armed:
+                tau = position = velocity = None   # arming: only read; the servos keep
+                #                                    torque-on's goal
+                source = 'arming'
+        if self.reading is not None and source != 'arming' and (
+                self.seen_command or source == 'controller'):
+            self._note_source(source, age if age is not None else 0)
+        if self.plant.simulated:
+            self._apply(tau, source)
+            self._publish_tick()
+        else:
+            self.counts[f'ticks_{source}'] += 1
+            if source == 'controller':
+                self.counts[f'command_age_{age}'] += 1
+            with self._lock:
+                gains = self.gains
+            self.plant.tick(tau, position, velocity, gains)
+            self.tick += 1
+            self._watch_driver_state()
+            self.reading = self.plant.reading()
+            if self.reading is not None:
+                self._publish_servo_tick()
+
+    def _watch_driver_state(self):
+        """On entering or leaving the driver's safe state, publish /diagnostics at once; the
+        ERROR of a safe state is latched until published (one shorter than the diagnostics
+        period still shows)."""
+        state = self.plant.driver.state.value
+        previous, self._driver_state = getattr(self, '_driver_state', state), state
+        if state == previous:
+            return
+        if state == 'safe':
+            self.counts['driver_safe_entries'] += 1
+            self._latched = ('error', f'servo bus: safe {self.plant.driver.last_error}')
+        self.publish_diagnostics()
+
+    def _publish_servo_tick(self):
+        r = self.reading
+        self._published_at = time.perf_counter()
+        self.joint_pub.publish(cv.joint_state(r.stamp_ns, self.robot.joint_names, r.q, r.v, r.tau))
