@@ -20,7 +20,7 @@ class Runner:
 
     Args:
         robot: the robot model.
-        backend: a :class:`rotation_control.sim.backend.SimBackend`.
+        backend: a :class:`rotation_control.sim.backend_interface.SimBackend`.
         behavior: a behavior (see :mod:`rotation_control.behaviors`).
         meta: extra entries for the run log's ``meta``.
     """

@@ -28,7 +28,7 @@ from rotation_control.model.actuator import ActuatorSet, DynamixelActuator, Idea
 from rotation_control.servo import units
 from rotation_control.servo import protocol as p
 from rotation_control.servo.emulator_process import EmulatorProcess
-from rotation_control.sim.lcp.backend import LcpBackend
+from rotation_control.sim.lcp.lcp_backend import LcpBackend
 from rotation_control.sim.mujoco_backend import MujocoBackend
 
 DT = 1.0 / 60.0

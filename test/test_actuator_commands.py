@@ -14,7 +14,7 @@ import pytest
 
 from rotation_control.servo.control_table import load_models
 from rotation_control.sim import make_backend
-from rotation_control.sim.backend import actuator_torque
+from rotation_control.sim.backend_interface import actuator_torque
 
 
 def test_resolution_is_one_count_of_goal_current(robot):

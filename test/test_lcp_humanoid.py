@@ -7,7 +7,7 @@ from rotation_control.behaviors import BEHAVIORS, make_behavior
 from rotation_control.indices import centroidal_state
 from rotation_control.runner import Runner
 from rotation_control.sim import terrain as terrains
-from rotation_control.sim.lcp.backend import LcpBackend
+from rotation_control.sim.lcp.lcp_backend import LcpBackend
 from rotation_control.sim.mujoco_backend import MujocoBackend
 from rotation_control.sim.mujoco_scene import build_spec
 

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from rotation_control.sim.lcp.backend import LcpBackend
+from rotation_control.sim.lcp.lcp_backend import LcpBackend
 from rotation_control.sim.lcp.bodies import box_robot
 from rotation_control.sim import terrain as terrains
 

@@ -4,7 +4,7 @@ import pytest
 
 from rotation_control.errors import ConfigError
 from rotation_control.sim import terrain as terrains
-from rotation_control.sim.lcp.backend import LcpBackend
+from rotation_control.sim.lcp.lcp_backend import LcpBackend
 from rotation_control.sim.mujoco_backend import MujocoBackend
 from rotation_control.sim.mujoco_scene import build_spec
 

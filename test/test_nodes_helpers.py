@@ -9,7 +9,7 @@ import pytest
 from sensor_msgs.msg import JointState
 
 from rotation_control.nodes import conversions as cv
-from rotation_control.nodes.commands import (CommandRejected, check_tick, parse_command,
+from rotation_control.nodes.command_checks import (CommandRejected, check_tick, parse_command,
                                              parse_gains, safe_torque)
 from rotation_control.nodes.stamp_sync import StampSync
 

@@ -8,7 +8,7 @@ import pytest
 
 from rotation_control.errors import ServoError
 from rotation_control.servo import units
-from rotation_control.servo.commands import Command
+from rotation_control.servo.command_encoding import Command
 from rotation_control.servo.config import DriverSettings, load_bus_config
 from rotation_control.servo.control_table import OperatingMode
 from rotation_control.servo.driver import ServoDriver, State

@@ -9,7 +9,7 @@ import importlib
 
 from rotation_control.config_files import load_yaml
 from rotation_control.errors import unknown_choice
-from rotation_control.sim.backend import DEFAULT_CONTROL_DT
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 BEHAVIORS = {
     'hold': 'rotation_control.behaviors.hold:HoldBehavior',

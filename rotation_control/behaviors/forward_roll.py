@@ -13,7 +13,7 @@ import pinocchio as pin
 from rotation_control.behaviors.qp_behavior import QpBehavior
 from rotation_control.control.reference_motion import ReferenceMotion
 from rotation_control.control.targets import Targets
-from rotation_control.sim.backend import DEFAULT_CONTROL_DT
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 ROLL_AXIS = 1  # world y: a forward roll turns about the lateral axis
 

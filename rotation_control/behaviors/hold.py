@@ -1,7 +1,7 @@
 """`hold`: released from a pose, the robot holds it with joint PD (no balance control)."""
 import numpy as np
 
-from rotation_control.sim.backend import DEFAULT_CONTROL_DT
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 
 class HoldBehavior:

@@ -3,7 +3,7 @@ import numpy as np
 
 from rotation_control.control.wbc_controller import WholeBodyController, load_config
 from rotation_control.indices import excursion_distance
-from rotation_control.sim.backend import DEFAULT_CONTROL_DT
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 
 class QpBehavior:

@@ -5,7 +5,7 @@ import numpy as np
 from rotation_control.behaviors.qp_behavior import QpBehavior
 from rotation_control.control.targets import Targets
 from rotation_control.indices import centroidal_state
-from rotation_control.sim.backend import DEFAULT_CONTROL_DT
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 
 class StandBehavior(QpBehavior):

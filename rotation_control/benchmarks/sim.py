@@ -85,7 +85,7 @@ def time_backend(backend, robot, scene, steps):
 
 def stability(robot, steps=STABILITY_STEPS, seconds=3.0):
     """Per timestep: stable or not in each zero-torque scenario; and the largest stable step."""
-    from rotation_control.sim.lcp.backend import LcpBackend
+    from rotation_control.sim.lcp.lcp_backend import LcpBackend
     table, largest = {}, None
     for h in steps:
         row = {}
@@ -120,7 +120,7 @@ def _stable(sim, robot, scene, seconds):
 def run(args):
     """Time both backends on each scene; optionally scan timesteps for stability."""
     from rotation_control.model import RobotModel
-    from rotation_control.sim.lcp.backend import LcpBackend
+    from rotation_control.sim.lcp.lcp_backend import LcpBackend
     from rotation_control.sim.mujoco_backend import MujocoBackend
     robot = RobotModel.load(args.robot)
     dt = 1.0 / args.control_rate

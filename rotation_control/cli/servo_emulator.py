@@ -20,7 +20,7 @@ from rotation_control.servo.emulator import ServoBus
 from rotation_control.servo.emulator_stats import RecordingPhysics
 from rotation_control.servo.physics import make_physics
 from rotation_control.servo.pty_link import PtyLink
-from rotation_control.sim.backend import DEFAULT_CONTROL_DT
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 FAULT_SPEC = re.compile(r'^(?P<kind>[a-z_]+)(:(?P<arg>[0-9.]+))?(@(?P<id>[0-9]+))?'
                         r'(:(?P<option>persistent))?$')

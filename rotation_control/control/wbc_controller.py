@@ -33,7 +33,7 @@ from rotation_control.control.torque_free_assembly import QpAssembler
 from rotation_control.control.wbc_problem import ControlContext
 from rotation_control.errors import ConfigError, unknown_choice
 from rotation_control.indices import centroidal_state
-from rotation_control.sim.backend import DEFAULT_CONTROL_DT
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 def load_config(overrides=None, name='wbc.yaml', robot=None):
     """The controller config of config/wbc.yaml with, per key, the robot config's ``controller``

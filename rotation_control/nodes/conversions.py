@@ -19,7 +19,7 @@ from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import String
 
 from rotation_control.planner import so3
-from rotation_control.sim.backend import SimState
+from rotation_control.sim.backend_interface import SimState
 
 NS = 1_000_000_000
 

@@ -14,7 +14,7 @@ with deadline accounting; each tick applies the newest valid command if it is at
 the servos keep what torque-on left them (goal current 0, or goal position = present position),
 so the first command written is the controller's for the present pose, from a pipeline that has
 shown it keeps up. Malformed commands are rejected and counted
-(see :mod:`rotation_control.nodes.commands`), never applied.
+(see :mod:`rotation_control.nodes.command_checks`), never applied.
 
 Servos in current-based position mode get the command's position and velocity targets with the
 gains last received on ``/joint_command_gains`` (latched; the driver writes them to the servos'
@@ -36,7 +36,7 @@ from std_msgs.msg import String
 from rotation_control.errors import RotationControlError
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
-from rotation_control.nodes.commands import (CommandRejected, check_tick, parse_command,
+from rotation_control.nodes.command_checks import (CommandRejected, check_tick, parse_command,
                                              parse_gains, safe_torque)
 from rotation_control.nodes.free_running_loop import FreeRunningLoop
 from rotation_control.nodes.hardware_parameters import PARAMETERS, check_parameter

@@ -116,7 +116,7 @@ class ServoPlant:
     def tick(self, tau, position=None, velocity=None, gains=None):
         """Read, then write torques and, for position loops, targets [rad, rad/s] with
         `gains` (kp [N m/rad], kd [N m s/rad]), all in the robot's order; returns TickResult."""
-        from rotation_control.servo.commands import Command
+        from rotation_control.servo.command_encoding import Command
 
         def bus(values):
             return None if values is None else np.asarray(values, dtype=float)[self._to_bus]

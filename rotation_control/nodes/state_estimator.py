@@ -115,7 +115,7 @@ class StateEstimator(Node):
         if 'truth' in msgs:
             return cv.sim_state(ns, msgs['truth'], msgs['joints'], self.order)
         qj, vj = self.order.arrays(msgs['joints'])
-        from rotation_control.sim.backend import SimState
+        from rotation_control.sim.backend_interface import SimState
         if 'imu' not in msgs:
             q, v = self.estimator.update(ns, qj, vj)
             if self.estimator.penetration > PENETRATION_WARNING:

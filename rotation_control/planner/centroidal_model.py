@@ -10,7 +10,7 @@ r_i [m], the radii rate e_dot [m/s] and the rotation-vector rate v_dot [rad/s]. 
 import numpy as np
 
 from rotation_control.planner import so3
-from rotation_control.planner.backend import NUMPY
+from rotation_control.planner.array_math import NUMPY
 from rotation_control.planner.ellipsoid import (ellipsoid_from_inertia,
                                                 inverse_inertia_times_rows)
 
@@ -36,7 +36,7 @@ def state_rate(y, forces, contact_points, radii_rate, rotation_rate, mass, gravi
         contact_points: r_i [m], shape (n, 3) (numbers, or a casadi matrix).
         radii_rate, rotation_rate: e_dot [m/s] and v_dot [rad/s], shape (3, K).
         mass: total mass [kg]; gravity: shape (3,) [m/s^2].
-        ops: :data:`~rotation_control.planner.backend.NUMPY` or a casadi backend.
+        ops: :data:`~rotation_control.planner.array_math.NUMPY` or a casadi backend.
     Returns:
         y_dot, shape (18, K), built with ``ops.stack``.
     """

@@ -12,7 +12,7 @@ import numpy as np
 
 from rotation_control.errors import PlanningError
 from rotation_control.planner import so3
-from rotation_control.planner.backend import NUMPY
+from rotation_control.planner.array_math import NUMPY
 
 
 def principal_moments_rows(mass, radii):

@@ -1,6 +1,6 @@
 """The fast solver for Eq. 10: exact derivatives with casadi, interior point with IPOPT.
 
-The same model code as the Gauss-Newton solver (:mod:`~rotation_control.planner.backend`) is
+The same model code as the Gauss-Newton solver (:mod:`~rotation_control.planner.array_math`) is
 evaluated on casadi SX symbols, so IPOPT gets exact sparse Jacobians and the exact Hessian of the
 Lagrangian, and treats the dynamics and friction as constraints rather than penalties. The NLP is
 built once per problem structure (knots, spline sizes, contact count, mass, weights, bounds) and
@@ -12,7 +12,7 @@ import time
 import numpy as np
 
 from rotation_control.errors import PlanningError
-from rotation_control.planner.backend import CasadiBackend
+from rotation_control.planner.array_math import CasadiBackend
 from rotation_control.planner.centroidal_model import STATE_SIZE, state_rate
 from rotation_control.planner.solution import TrajectorySolution
 from rotation_control.planner.trajectory_problem import combine_stages

@@ -2,12 +2,12 @@
 
 Rotation vectors are used for the excursion phi and the ellipsoid orientation v because they need
 no normality constraint (Appendix B). Functions named ``*_rows`` take 3-vectors as three rows
-(see :mod:`rotation_control.planner.backend`) and work on numpy and casadi alike; the others take
+(see :mod:`rotation_control.planner.array_math`) and work on numpy and casadi alike; the others take
 numpy arrays of shape (3,) or (3, 3).
 """
 import numpy as np
 
-from rotation_control.planner.backend import NUMPY
+from rotation_control.planner.array_math import NUMPY
 
 SMALL_ANGLE_SQ = 1e-2   # rad^2: below this, Taylor series (error < 1e-14) replace the closed forms
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rotation_control.errors import PlanningError
-from rotation_control.planner.backend import NUMPY
+from rotation_control.planner.array_math import NUMPY
 from rotation_control.planner.bspline import UniformCubicBSpline
 from rotation_control.planner.centroidal_model import COM, GRAVITY, STATE_SIZE, state_rate
 

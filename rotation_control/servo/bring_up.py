@@ -13,7 +13,7 @@ import numpy as np
 
 from rotation_control.errors import ServoError
 from rotation_control.servo.bus_io import BusIO, TransferError
-from rotation_control.servo.commands import encode_currents, encode_positions
+from rotation_control.servo.command_encoding import encode_currents, encode_positions
 from rotation_control.servo.control_table import (CURRENT_WRITE_BLOCK, POSITION_WRITE_BLOCK,
                                                   HardwareError, OperatingMode, block)
 

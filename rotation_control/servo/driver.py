@@ -26,7 +26,7 @@ from rotation_control.errors import ServoError
 from rotation_control.servo import units
 from rotation_control.servo.bring_up import USB_SERIAL_SYSFS, BringUp
 from rotation_control.servo.bus_io import BusIO, TransferError
-from rotation_control.servo.commands import (CommandError, check_command, encode_currents,
+from rotation_control.servo.command_encoding import (CommandError, check_command, encode_currents,
                                              encode_gains, encode_positions, servo_goal_angles)
 from rotation_control.servo.control_table import (CURRENT_WRITE_BLOCK, FAULT_NAMES,
                                                   GAINS_WRITE_BLOCK, POSITION_WRITE_BLOCK,

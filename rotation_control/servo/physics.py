@@ -118,7 +118,7 @@ def make_physics(kind, joint_names, control_dt=None, robot_config='humanoid.yaml
     """Return the physics called `kind` ('static', 'mujoco' or 'lcp') for these joints.
 
     `control_dt` [s] is the period one bus write advances the simulator by (default: the
-    stack's control period, ``rotation_control.sim.backend.DEFAULT_CONTROL_DT``). A simulator
+    stack's control period, ``rotation_control.sim.backend_interface.DEFAULT_CONTROL_DT``). A simulator
     starts at rest in the named `pose` of the robot config, base upright and the lowest point
     on the ground (``RobotModel.standing_configuration``)."""
     if kind in (None, 'static'):
@@ -126,7 +126,7 @@ def make_physics(kind, joint_names, control_dt=None, robot_config='humanoid.yaml
     if kind in ('mujoco', 'lcp'):
         backend_class = _backend_class(kind)
         from rotation_control.model import RobotModel
-        from rotation_control.sim.backend import DEFAULT_CONTROL_DT
+        from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
         robot = RobotModel.load(robot_config)
         q0 = robot.standing_configuration(pose)
         backend = backend_class(robot, control_dt or DEFAULT_CONTROL_DT)

@@ -1,9 +1,9 @@
-"""Simulation backends behind one interface (:class:`rotation_control.sim.backend.SimBackend`)."""
+"""Simulation backends behind one interface (:class:`rotation_control.sim.backend_interface.SimBackend`)."""
 from rotation_control.errors import unknown_choice
 
 BACKENDS = {
     'mujoco': 'rotation_control.sim.mujoco_backend:MujocoBackend',
-    'lcp': 'rotation_control.sim.lcp.backend:LcpBackend',
+    'lcp': 'rotation_control.sim.lcp.lcp_backend:LcpBackend',
 }
 
 

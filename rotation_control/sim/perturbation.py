@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from rotation_control.sim.backend import DEFAULT_CONTROL_DT, SimBackend
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT, SimBackend
 from rotation_control.sim.perturbation_spec import STREAMS, PerturbationSpec
 from rotation_control.sim.terrain import Box, Plane, Terrain, random_heightfield
 
