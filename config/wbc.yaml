@@ -27,10 +27,10 @@ zero_work:                    # v_{t+h} = J (v + h a) -> 0, weight W_v = normali
                               #   `weight:` instead sets W_v itself
 regularization:               # not in the paper: 1/2 w ||x||^2 on a, tau and gamma keeps the QP strictly
   weight_a: 1.0e-6            #   convex (weights in the QP's SI units: a in m/s², rad/s²; tau in N·m;
-  weight_tau: 1.0e-4          #   gamma unitless); the forward roll was tuned with these and is
-  weight_gamma: 1.0e-8        #   sensitive to them
+  weight_tau: 1.0e-4          #   gamma unitless)
+  weight_gamma: 1.0e-8
 regularization_lambda:        # not in the paper: 1/2 w ||lambda||^2 on the contact forces [N]: strict
-  weight: 1.0e-6              #   convexity in every supervisor pass
+  weight: 1.0e-6              #   convexity in every pass; 1e-5 ends the MuJoCo roll after one cycle
 symmetry:                     # not in the paper: I_p (a_l - s a_r) = I_p (-kp d - kd d_dot) for each
   weight: 0.0                 #   mirrored joint pair l_*/r_*, d = theta_l - s theta_r; 0 = off
   kp: 100.0                   # 1/s²
