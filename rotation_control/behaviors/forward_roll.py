@@ -11,6 +11,7 @@ import numpy as np
 import pinocchio as pin
 
 from rotation_control.behaviors.qp_behavior import QpBehavior
+from rotation_control.config_files import require
 from rotation_control.control.reference_motion import ReferenceMotion
 from rotation_control.control.targets import Targets
 from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
@@ -26,9 +27,9 @@ class ForwardRollBehavior(QpBehavior):
     def __init__(self, robot, config, config_file='<config>', dt=DEFAULT_CONTROL_DT):
         super().__init__(robot, config, config_file, dt)
         self.motion = ReferenceMotion.load(robot, config.get('motion', 'forward_roll'))
-        self.omega = float(config.get('angular_velocity', 3.0))
-        self.speed = float(config.get('linear_velocity', 0.3))
-        self.window = float(config.get('blend_window', 0.1))
+        self.omega = float(require(config, 'angular_velocity', config_file))
+        self.speed = float(require(config, 'linear_velocity', config_file))
+        self.window = float(require(config, 'blend_window', config_file))
         self.selection = config.get('selection', 'phase')
         # Eq. 4's reference excursion about the roll axis, phi_hat = sum of omega_hat h, held at
         # most `excursion_lead` [rad] ahead of or behind the body's; None: phi_hat = phi

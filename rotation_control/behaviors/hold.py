@@ -1,6 +1,7 @@
 """`hold`: released from a pose, the robot holds it with joint PD (no balance control)."""
 import numpy as np
 
+from rotation_control.config_files import require
 from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 
@@ -11,11 +12,11 @@ class HoldBehavior:
 
     def __init__(self, robot, config, config_file='<config>', dt=DEFAULT_CONTROL_DT):
         self.robot = robot
-        self.pose_name = config.get('pose', 'crouch')
+        self.pose_name = require(config, 'pose', config_file)
         self.reference = robot.pose(self.pose_name)
-        self.clearance = float(config.get('clearance', 0.01))
-        self.kp = float(config.get('kp', 20.0))
-        self.kd = float(config.get('kd', 0.4))
+        self.clearance = float(require(config, 'clearance', config_file))
+        self.kp = float(require(config, 'kp', config_file))
+        self.kd = float(require(config, 'kd', config_file))
         self.targets = {}
 
     def initial_state(self):

@@ -19,7 +19,7 @@ class ContactSupervisor:
         torque_threshold: ... or whose torque about the CM exceeds this [N m].
     """
 
-    def __init__(self, robot, force_threshold=1.0, torque_threshold=0.1):
+    def __init__(self, robot, force_threshold, torque_threshold):
         self.robot = robot
         self.force_threshold = float(force_threshold)
         self.torque_threshold = float(torque_threshold)

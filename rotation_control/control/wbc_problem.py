@@ -42,7 +42,7 @@ class ControlContext:
     targets: object          # Targets
     points: object           # ContactPoints offered to the QP
     vars: QpVariables = None
-    joint_limit_margin: float = 0.02   # rad kept clear of each position limit
+    joint_limit_margin: float = None   # rad kept clear of each position limit (config/wbc.yaml)
     joint_limit_horizon: float = None  # s over which the new joint rate may approach a limit (dt)
     relax_joint_limits: bool = False   # drop the joint-limit bounds (the retry of an infeasible QP)
     fixed: object = None     # the contact-independent QP part, shared by both passes (a FixedBlock,

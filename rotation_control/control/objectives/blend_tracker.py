@@ -19,7 +19,7 @@ class BlendObjective(Objective):
     uses_points = False
     kernel_slot = 'blend'
 
-    def __init__(self, kp, kd, weight=1.0):
+    def __init__(self, kp, kd, weight):
         self.kp, self.kd, self.weight = kp, kd, weight
         self.gains = JointGains(kp, kd)
 

@@ -23,7 +23,7 @@ class _MomentumObjective(Objective):
     uses_points = False
     kernel_slot = 'momentum'
 
-    def __init__(self, kp, kd, weight=1.0):
+    def __init__(self, kp, kd, weight):
         self.kp, self.kd, self.weight = np.asarray(kp, float), np.asarray(kd, float), weight
 
     def target(self, ctx):

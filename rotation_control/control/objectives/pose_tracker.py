@@ -56,7 +56,7 @@ class PoseObjective(Objective):
     uses_points = False
     kernel_slot = 'torque'
 
-    def __init__(self, kp, kd, weight=1.0):
+    def __init__(self, kp, kd, weight):
         self.kp, self.kd, self.weight = kp, kd, weight
         self.gains = JointGains(kp, kd)
 

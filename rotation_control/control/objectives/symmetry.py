@@ -106,7 +106,7 @@ class SymmetryObjective(Objective):
     uses_points = False
     kernel_slot = 'acceleration_rows'
 
-    def __init__(self, kp=0.0, kd=0.0, weight=0.0):
+    def __init__(self, kp, kd, weight):
         self.kp, self.kd, self.weight = float(kp), float(kd), weight
         self._robot, self._pairs = None, None
 

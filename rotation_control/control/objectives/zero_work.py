@@ -27,7 +27,7 @@ class ZeroWorkObjective(Objective):
     uses_points = True
     kernel_slot = 'zero_work'
 
-    def __init__(self, weight=1000.0):
+    def __init__(self, weight):
         self.weight = weight
 
     @classmethod
