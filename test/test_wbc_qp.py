@@ -600,3 +600,50 @@ def test_compiled_assembly_takes_other_objectives_rows_on_the_accelerations(robo
             qp = assembler.build(ctx)
             assert (type(ctx.fixed).__name__ == '_Targets') == compiled
             _same_qp(qp, build_torque_free_problem(replace(ctx, fixed=None), objectives))
+
+
+def test_a_new_objective_is_one_class_plus_a_config_section(robot, roll_qps):
+    """An Objective subclass with a name is made by the controller from its config section alone,
+    in the config's order, left out at weight 0, and (rows on the accelerations) assembled by the
+    compiled kernel to the term-by-term QP; the controller's default objectives are exactly the
+    sections of config/wbc.yaml that name one."""
+    from qp_reference import build_torque_free_problem
+    from rotation_control.control import objectives as registry
+    from rotation_control.control.objectives import Objective, make_objectives, term
+    from rotation_control.control.torque_free_assembly import QpAssembler
+    from rotation_control.control.wbc_controller import load_config
+
+    class JointDamping(Objective):
+        """q̈_joints = -kd v_joints on a (a test objective)."""
+
+        name = 'test_joint_damping'
+
+        def __init__(self, kd, weight):
+            self.kd, self.weight = kd, weight
+
+        def terms(self, ctx):
+            vs = ctx.vars
+            A = np.zeros((vs.na, vs.nv))
+            A[:, 6:] = np.eye(vs.na)
+            return [term(self.name, A, -self.kd * ctx.v[6:], self.weight, vs.a)]
+
+    try:
+        cfg = load_config()
+        default = make_objectives(robot, cfg)
+        names = [o.name for o in default]
+        assert names == [k for k in cfg if k in registry.objective_classes()
+                         and not (k == 'symmetry' and cfg[k]['weight'] == 0)]
+        assert 'test_joint_damping' not in names
+        off = make_objectives(robot, {**cfg, 'test_joint_damping': {'kd': 3.0, 'weight': 0.0}})
+        assert [o.name for o in off] == names
+        made = make_objectives(robot, {**cfg, 'test_joint_damping': {'kd': 3.0, 'weight': 2.0}})
+        assert [o.name for o in made] == names + ['test_joint_damping']
+        assembler = QpAssembler(made)
+        assert assembler.compiled
+        for _, _, out in roll_qps[::20]:
+            ctx = replace(out.qp.context, fixed=None)
+            qp = assembler.build(ctx)
+            assert type(ctx.fixed).__name__ == '_Targets'   # built by the kernel
+            _same_qp(qp, build_torque_free_problem(replace(ctx, fixed=None), made))
+    finally:
+        registry.REGISTRY.pop('test_joint_damping', None)
