@@ -35,6 +35,7 @@ from rotation_control.errors import ConfigError, unknown_choice
 from rotation_control.indices import centroidal_state
 from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
+
 def load_config(overrides=None, name='wbc.yaml', robot=None):
     """The controller config of config/wbc.yaml with, per key, the robot config's ``controller``
     section (`robot`'s per-robot settings, e.g. its servo gains) and then `overrides` merged in."""
@@ -145,7 +146,7 @@ class WholeBodyController:
         self.solver = solver or make_solver(cfg['solver'], cfg)
         self._limit_margin = float(cfg['joint_limits']['margin'])
         self._limit_horizon = cfg['joint_limits'].get('horizon')
-        self.eliminate_torques = bool(cfg.get('eliminate_torques', True))
+        self.eliminate_torques = bool(cfg['eliminate_torques'])
         self.servo_gains = ServoGains.from_config(robot, cfg.get('servo_gains'))
         self.clipped_targets = 0   # torque-consistent targets cut back by a joint limit
         self.assembler = QpAssembler(self.objectives, self.eliminate_torques)
