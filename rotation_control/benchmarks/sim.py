@@ -36,12 +36,14 @@ def add_arguments(parser):
 def scene_state(robot, scene):
     """Initial (q, v) and a torque policy tau(state) of a benchmark scene."""
     from rotation_control.behaviors.hold import HoldBehavior
+    from rotation_control.config_files import load_yaml
+    gains = load_yaml('behaviors.yaml')[0]['hold']   # the hold behavior's PD gains
     v = np.zeros(robot.nv)
     if scene == 'hold_crouch':  # PD-held crouch on both feet: 8 foot corners in contact
-        hold = HoldBehavior(robot, {'pose': 'crouch', 'clearance': 0.0})
+        hold = HoldBehavior(robot, {**gains, 'pose': 'crouch', 'clearance': 0.0})
         return robot.standing_configuration('crouch'), v, hold.command
     if scene == 'lying':  # on its back, PD on the stand pose: trunk, arms and legs on the ground
-        hold = HoldBehavior(robot, {'pose': 'stand'})
+        hold = HoldBehavior(robot, {**gains, 'pose': 'stand'})
         quat = Rotation.from_euler('y', -90, degrees=True).as_quat()
         q = robot.configuration(robot.pose('stand'), base_quaternion_xyzw=quat)
         q[2] -= robot.lowest_point(q)[2]
