@@ -16,9 +16,11 @@ import numpy as np
 import pinocchio as pin
 
 from rotation_control.behaviors.qp_behavior import QpBehavior
+from rotation_control.config_files import require
 from rotation_control.control.reference_motion import ReferenceMotion
 from rotation_control.control.targets import Targets
 from rotation_control.errors import ConfigError
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 ROLL_AXIS = 1  # world y: a forward roll turns about the lateral axis
 SELECTIONS = ('phase', 'time', 'clock')   # how the blend poses' reference time is chosen
@@ -29,12 +31,12 @@ class ForwardRollBehavior(QpBehavior):
 
     name = 'forward_roll'
 
-    def __init__(self, robot, config, config_file='<config>', dt=1 / 60):
+    def __init__(self, robot, config, config_file='<config>', dt=DEFAULT_CONTROL_DT):
         super().__init__(robot, config, config_file, dt)
         self.motion = ReferenceMotion.load(robot, config.get('motion', 'forward_roll'))
-        self.omega = float(config.get('angular_velocity', 3.0))
-        self.speed = float(config.get('linear_velocity', 0.3))
-        self.window = float(config.get('blend_window', 0.1))
+        self.omega = float(require(config, 'angular_velocity', config_file))
+        self.speed = float(require(config, 'linear_velocity', config_file))
+        self.window = float(require(config, 'blend_window', config_file))
         self.selection = config.get('selection', 'phase')
         if self.selection not in SELECTIONS:
             raise ConfigError(f"{config_file}: forward_roll selection {self.selection!r} is not one "

@@ -36,12 +36,14 @@ def add_arguments(parser):
 def scene_state(robot, scene):
     """Initial (q, v) and a torque policy tau(state) of a benchmark scene."""
     from rotation_control.behaviors.hold import HoldBehavior
+    from rotation_control.config_files import load_yaml
+    gains = load_yaml('behaviors.yaml')[0]['hold']   # the hold behavior's PD gains
     v = np.zeros(robot.nv)
     if scene == 'hold_crouch':  # PD-held crouch on both feet: 8 foot corners in contact
-        hold = HoldBehavior(robot, {'pose': 'crouch', 'clearance': 0.0})
+        hold = HoldBehavior(robot, {**gains, 'pose': 'crouch', 'clearance': 0.0})
         return robot.standing_configuration('crouch'), v, hold.command
     if scene == 'lying':  # on its back, PD on the stand pose: trunk, arms and legs on the ground
-        hold = HoldBehavior(robot, {'pose': 'stand'})
+        hold = HoldBehavior(robot, {**gains, 'pose': 'stand'})
         quat = Rotation.from_euler('y', -90, degrees=True).as_quat()
         q = robot.configuration(robot.pose('stand'), base_quaternion_xyzw=quat)
         q[2] -= robot.lowest_point(q)[2]
@@ -85,7 +87,7 @@ def time_backend(backend, robot, scene, steps):
 
 def stability(robot, steps=STABILITY_STEPS, seconds=3.0):
     """Per timestep: stable or not in each zero-torque scenario; and the largest stable step."""
-    from rotation_control.sim.lcp.backend import LcpBackend
+    from rotation_control.sim.lcp.lcp_backend import LcpBackend
     table, largest = {}, None
     for h in steps:
         row = {}
@@ -120,7 +122,7 @@ def _stable(sim, robot, scene, seconds):
 def run(args):
     """Time both backends on each scene; optionally scan timesteps for stability."""
     from rotation_control.model import RobotModel
-    from rotation_control.sim.lcp.backend import LcpBackend
+    from rotation_control.sim.lcp.lcp_backend import LcpBackend
     from rotation_control.sim.mujoco_backend import MujocoBackend
     robot = RobotModel.load(args.robot)
     dt = 1.0 / args.control_rate
