@@ -28,7 +28,7 @@ def push_off_times(log, robot, stance_load=0.5, min_stance=0.15, off_load=0.05, 
     falls below `off_load`, provided it then stays below `stance_load` for `min_off` s (a hop or a
     rock on the feet is not a push-off into a roll).
     """
-    feet = [robot.contact_index(link) for link in robot.feet.values()]
+    feet = robot.foot_contacts
     load = log['contact_forces'][:, feet, 2].sum(1) / (robot.mass * np.linalg.norm(robot.gravity))
     t = log['t']
     times, stance_since, in_stance = [], None, False

@@ -142,7 +142,6 @@ ROBOT_REQUIRED = {
     'urdf': 'the URDF file (a path, or a name under urdf/)',
     'root_link': 'the floating-base link of the URDF',
     'feet': 'links of the feet, by side',
-    'contacts': 'names of the URDF collision elements that are candidate contacts',
 }
 
 
@@ -168,7 +167,7 @@ def check_robot_config(config, where):
                                                          for v in feet.values()):
         raise BadInput(f"{where}: 'feet' must map sides to link names, e.g. "
                        f"{{left: l_foot, right: r_foot}}; got {feet!r}")
-    for key in ('contacts', 'head_links'):
+    for key in ('contacts', 'head_links', 'package_dirs'):
         value = config.get(key, [])
         if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
             raise BadInput(f"{where}: '{key}' must be a list of names, got {value!r}")

@@ -44,12 +44,18 @@ def test_config_naming_missing_things_is_a_clear_error(tiny_robot_files, key, va
             or 'joints:' in str(info.value))
 
 
-def test_missing_contact_config_is_a_clear_error(tiny_robot_files):
-    """A robot config without `contacts` names the missing key and the file."""
+def test_without_contacts_every_collision_is_a_candidate(tiny_robot_files):
+    """A robot config without `contacts`: every <collision> of the URDF is a candidate; with it,
+    the unlisted ones still collide but are held out of control."""
     _, config = tiny_robot_files
     del config['contacts']
-    with pytest.raises(ConfigError, match="tiny.yaml: missing required key 'contacts'"):
-        RobotModel.from_config(config, 'tiny.yaml')
+    robot = RobotModel.from_config(config, 'tiny.yaml')
+    assert robot.contact_names == ('trunk_box', 'sole')
+    assert not any(c.held_out for c in robot.contacts)
+    config['contacts'] = ['leg']          # by link
+    robot = RobotModel.from_config(config, 'tiny.yaml')
+    assert robot.contact_names == ('trunk_box', 'sole')
+    assert [c.held_out for c in robot.contacts] == [True, False]
 
 
 def test_urdf_that_does_not_parse_names_the_file(tiny_robot_files):

@@ -38,7 +38,7 @@ class ForwardRollBehavior(QpBehavior):
         self.time = 0.0
         self.dt = dt
         self.reference_time = 0.0
-        self._all = [k for k, c in enumerate(robot.contacts) if not c.is_head]
+        self._all = [k for k, c in enumerate(robot.contacts) if not c.held_out]
 
     def initial_state(self):
         """The motion's first pose, on the feet, at rest."""

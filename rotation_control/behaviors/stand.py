@@ -18,7 +18,7 @@ class StandBehavior(QpBehavior):
         self.pose = robot.pose(self.pose_name)
         q0 = robot.standing_configuration(self.pose_name)
         self.com0 = np.array(centroidal_state(robot, q0, np.zeros(robot.nv)).com)
-        self.feet = [robot.contact_index(robot.feet[side]) for side in sorted(robot.feet)]
+        self.feet = robot.foot_contacts
 
     def initial_state(self):
         """The standing pose with the feet on the ground, at rest."""

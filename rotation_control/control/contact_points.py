@@ -1,6 +1,8 @@
 """Contact points the controller may use: where candidate geometry touches the ground.
 
-A sphere contributes its lowest point, a box the corners within `margin` of the ground. Each point
+Each shape's collision points (model/contact_geometry.py: a sphere's or capsule's centres less
+the radius, a box's corners, a cylinder's rims, a mesh's hull support points) within `margin`
+of the ground are contact points. Each point
 carries its world position, the contact frame (columns: tangent 1, tangent 2, normal) and the
 Jacobian of its world velocity, J_p = J_lin - [p]x J_ang, from its joint's Jacobian in the world
 frame (pinocchio's data.J: the velocity of the point at the world origin and the angular velocity).
@@ -114,7 +116,7 @@ class ContactPointFinder:
             local = c.placement.rotation @ c.corners_local().T + c.placement.translation[:, None]
             corners.append(local.T)
             owner += [k] * local.shape[1]
-            drop += [c.size[0] if c.kind == 'sphere' else 0.0] * local.shape[1]
+            drop += [c.radius] * local.shape[1]
         self.corners = np.ascontiguousarray(np.vstack(corners))   # (C, 3) in the joint frames
         self.owner = np.array(owner)               # (C,) geometry index of each corner
         self.drop = np.array(drop)                 # (C,) sphere radius below the centre

@@ -23,13 +23,13 @@ class ContactSupervisor:
         self.robot = robot
         self.force_threshold = float(force_threshold)
         self.torque_threshold = float(torque_threshold)
-        self.candidates = [k for k, c in enumerate(robot.contacts) if not c.is_head]
+        self.candidates = [k for k, c in enumerate(robot.contacts) if not c.held_out]
 
     def first_pass_candidates(self, allowed=None):
         """Geometry indices of pass 1: every candidate (or the behavior's `allowed`) minus the head's."""
         if allowed is None:
             return list(self.candidates)
-        return [k for k in allowed if not self.robot.contacts[k].is_head]
+        return [k for k in allowed if not self.robot.contacts[k].held_out]
 
     def select(self, points, forces_world, com):
         """Geometries to keep, from pass-1 point forces.

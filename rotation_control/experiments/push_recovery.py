@@ -46,7 +46,7 @@ def push_trial(robot, sim, impulse, link=None, settle=1.0, recover=2.5):
 
 def survived(robot, log, push_tick):
     """True if only the feet touched after the push and the robot ends upright, its base at rest."""
-    feet = [robot.contact_index(link) for link in robot.feet.values()]
+    feet = robot.foot_contacts
     others = np.ones(len(robot.contacts), dtype=bool)
     others[feet] = False
     forces = np.linalg.norm(log['contact_forces'][push_tick:], axis=2)

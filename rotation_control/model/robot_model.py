@@ -16,24 +16,39 @@ import pinocchio as pin
 from rotation_control.config_files import load_yaml, require
 from rotation_control.errors import ModelError
 from rotation_control.model.actuator import build_actuators
-from rotation_control.model.contact_geometry import ContactGeometry
-from rotation_control.resources import robot_config_path, urdf_path
+from rotation_control.model.contact_geometry import KINDS, ContactGeometry, shape_points
+from rotation_control.model.mesh_paths import resolve_uri, resolved_urdf_text
+from rotation_control.resources import robot_config_path, share_dir, urdf_path
 
 BASE_DOFS = 6
 
 
 def _collision_names(urdf_text, path):
-    """Map (link, index) -> URDF collision name, in file order (pinocchio names them link_i)."""
+    """Map (link, index) -> unique collision name, in file order (pinocchio names them link_i).
+
+    A collision's ``name`` attribute when it has one that no other collision has; otherwise
+    ``<link>_<i>``, its index among the link's collisions (xacro output often names every
+    collision alike, or none)."""
     try:
         root = ET.fromstring(urdf_text)
     except ET.ParseError as exc:
         raise ModelError(f'{path}: the URDF does not parse as XML: {exc}') from exc
     if root.tag != 'robot':
         raise ModelError(f"{path}: the URDF's root element is <{root.tag}>, expected <robot>")
-    names = {}
+    given = {}
     for link in root.findall('link'):
         for i, col in enumerate(link.findall('collision')):
-            names[(link.get('name'), i)] = col.get('name') or f"{link.get('name')}_{i}"
+            given[(link.get('name'), i)] = col.get('name')
+    counts = {}
+    for name in given.values():
+        counts[name] = counts.get(name, 0) + 1
+    names, taken = {}, set()
+    for (link, i), name in given.items():
+        name = name if name and counts[name] == 1 else f'{link}_{i}'
+        while name in taken:
+            name += '_'
+        names[(link, i)] = name
+        taken.add(name)
     return names
 
 
@@ -48,9 +63,11 @@ class RobotModel:
         self.urdf_path = Path(urdf_file)
         self.urdf_text = self.urdf_path.read_text()
         collision_names = _collision_names(self.urdf_text, self.urdf_path)
+        here = Path(str(config_file)).parent
+        self.package_dirs = tuple(str(here / d) for d in config.get('package_dirs', []))
         try:
             self.model = pin.buildModelFromXML(self.urdf_text, pin.JointModelFreeFlyer())
-            geometry = pin.buildGeomFromUrdfString(self.model, self.urdf_text,
+            geometry = pin.buildGeomFromUrdfString(self.model, self.resolved_urdf_text(),
                                                    pin.GeometryType.COLLISION)
         except (RuntimeError, ValueError) as exc:
             raise ModelError(f'{self.urdf_path}: pinocchio cannot build a model: {exc}') from exc
@@ -84,7 +101,13 @@ class RobotModel:
         self.head_links = tuple(self._check_links(config.get('head_links', []), 'head_links'))
         feet = require(config, 'feet', self.config_file, 'links of the feet, by side')
         self.feet = {side: self._check_links([link], f'feet.{side}')[0] for side, link in feet.items()}
+        self.collision_names = collision_names
         self.contacts = self._build_contacts(config, geometry, collision_names)
+        for side, link in self.feet.items():
+            if not self.link_contacts(link):
+                raise ModelError(f"{self.config_file}: feet.{side} is link '{link}', which has no "
+                                 f"candidate contact geometry; links with some: "
+                                 f"{', '.join(sorted({c.link for c in self.contacts}))}")
         self.geometry = geometry
         self._apply_actuators(config)
         self.controller = dict(config.get('controller') or {})   # over config/wbc.yaml
@@ -105,16 +128,40 @@ class RobotModel:
 
     @classmethod
     def from_config(cls, config, config_file='<config>'):
-        """Build from a parsed robot config mapping (its ``urdf`` key names the URDF)."""
+        """Build from a parsed robot config mapping. Its ``urdf`` key names the URDF: an
+        absolute path, a path relative to the config file's folder, or a file name under urdf/."""
         from rotation_control.validation import check_robot_config
         check_robot_config(config, config_file)
-        urdf = require(config, 'urdf', config_file, 'path of the URDF')
-        beside = Path(str(config_file)).parent / str(urdf)   # a relative path: from the config
-        try:
-            path = beside if beside.is_file() and not Path(str(urdf)).is_absolute() else urdf_path(urdf)
-        except Exception as exc:
-            raise ModelError(f'{config_file}: {exc}') from exc
+        text = str(require(config, 'urdf', config_file, 'path of the URDF'))
+        urdf = Path(text)
+        beside = Path(str(config_file)).parent / urdf   # a relative path: from the config
+        if text.startswith('package://'):
+            here = Path(str(config_file)).parent
+            try:
+                path = resolve_uri(text, here, [str(here / d) for d in config.get('package_dirs', [])])
+            except ModelError as exc:
+                raise ModelError(f'{config_file}: urdf: {exc}') from None
+        elif urdf.is_absolute() or beside.is_file():
+            path = urdf if urdf.is_absolute() else beside
+            if not path.is_file():
+                raise ModelError(f'{config_file}: urdf {urdf} is not a file')
+        else:
+            try:
+                path = urdf_path(str(share_dir() / 'urdf' / urdf.name)) if urdf.parent == Path('.') \
+                    else urdf_path(str(beside))
+            except Exception as exc:
+                raise ModelError(f"{config_file}: urdf '{urdf}' is neither a file beside the "
+                                 f'config ({beside}) nor under urdf/: {exc}') from exc
         return cls(path, config, config_file)
+
+    def resolved_urdf_text(self, urdf_text=None):
+        """The URDF text (default: this robot's) with every mesh path absolute
+        (:mod:`rotation_control.model.mesh_paths`): what pinocchio and MuJoCo load."""
+        try:
+            return resolved_urdf_text(self.urdf_text if urdf_text is None else urdf_text,
+                                      self.urdf_path.parent, self.package_dirs)
+        except ModelError as exc:
+            raise ModelError(f'{self.urdf_path}: {exc}') from None
 
     def _check_links(self, links, key):
         for link in links:
@@ -130,33 +177,57 @@ class RobotModel:
                                  f"{self.urdf_path.name}; joints: {', '.join(self.joint_names)}")
 
     def _build_contacts(self, config, geometry, collision_names):
-        wanted = require(config, 'contacts', self.config_file,
-                         'names of the URDF collision elements that are candidate contacts')
-        by_name = {}
+        """Every collision shape pinocchio loaded, as contact geometry (in file order). The
+        config's optional ``contacts`` (link names: all of a link's collisions; or collision
+        names) says which of them the controller may use; the rest still collide."""
+        by_name, links = {}, {}
         for obj in geometry.geometryObjects:
             link = self.model.frames[obj.parentFrame].name
             index = int(obj.name.rsplit('_', 1)[1])
             obj.name = collision_names[(link, index)]
             by_name[obj.name] = (obj, link)
+            links.setdefault(link, []).append(obj.name)
+        wanted = config.get('contacts')
+        names = []
+        if wanted is not None:
+            for entry in wanted:
+                if entry in links:
+                    names += [n for n in links[entry] if n not in names]
+                elif entry in by_name:
+                    names += [] if entry in names else [entry]
+                else:
+                    raise ModelError(
+                        f"{self.config_file}: contacts names '{entry}', which is neither a link "
+                        f"with a <collision> nor a collision of {self.urdf_path.name}; links with "
+                        f"collisions: {', '.join(sorted(links))}")
+        controlled = set(by_name) if wanted is None else set(names)
         contacts = []
-        for name in wanted:
-            if name not in by_name:
-                raise ModelError(f"{self.config_file}: contacts names '{name}', which is not a "
-                                 f"<collision> of {self.urdf_path.name}; collisions: "
-                                 f"{', '.join(sorted(by_name))}")
+        for name in by_name:    # all of them collide; those not listed are held out of control
             obj, link = by_name[name]
-            shape = obj.geometry
-            if hasattr(shape, 'radius') and not hasattr(shape, 'halfLength'):
-                kind, size = 'sphere', np.array([shape.radius])
-            elif hasattr(shape, 'halfSide'):
-                kind, size = 'box', np.array(shape.halfSide)
-            else:
-                raise ModelError(f"{self.urdf_path}: collision '{name}' is a "
-                                 f'{type(shape).__name__}; contact geometry must be a sphere or box')
+            shape = shape_points(obj.geometry)
+            if shape is None:
+                raise ModelError(f"{self.urdf_path}: collision '{name}' of link '{link}' is a "
+                                 f'{type(obj.geometry).__name__}; contact geometry is one of '
+                                 f"{', '.join(KINDS)}")
+            kind, size, points, radius = shape
             contacts.append(ContactGeometry(name=name, link=link, joint_id=int(obj.parentJoint),
                                             placement=pin.SE3(obj.placement), kind=kind, size=size,
-                                            is_head=link in self.head_links))
+                                            is_head=link in self.head_links, points=points,
+                                            radius=radius, controlled=name in controlled))
+        if not contacts:
+            raise ModelError(f'{self.urdf_path}: no <collision> geometry to stand or roll on; '
+                             'a robot needs collision shapes (sphere, box, cylinder, mesh)')
         return tuple(contacts)
+
+    def link_contacts(self, link):
+        """Indices into :attr:`contacts` of the geometry on `link`, in order."""
+        return [k for k, c in enumerate(self.contacts) if c.link == link]
+
+    @property
+    def foot_contacts(self):
+        """Indices into :attr:`contacts` of all geometry on the feet links (config ``feet``),
+        sides in sorted order."""
+        return [k for side in sorted(self.feet) for k in self.link_contacts(self.feet[side])]
 
     def _apply_actuators(self, config):
         """Armature and viscous damping per joint: the URDF's damping, the servo models' armature
@@ -288,11 +359,18 @@ class RobotModel:
         return min(points, key=lambda p: p[2])
 
     def contact_index(self, name):
-        """Index of contact `name` in :attr:`contacts`."""
+        """Index in :attr:`contacts` of the collision `name`, or of the one collision of link
+        `name` (a link with several: :meth:`link_contacts`)."""
         names = [c.name for c in self.contacts]
-        if name not in names:
-            raise ModelError(f"unknown contact '{name}'; contacts: {', '.join(names)}")
-        return names.index(name)
+        if name in names:
+            return names.index(name)
+        on_link = self.link_contacts(name)
+        if len(on_link) == 1:
+            return on_link[0]
+        if on_link:
+            raise ModelError(f"link '{name}' has {len(on_link)} contact geometries "
+                             f"({', '.join(names[k] for k in on_link)}); name one of them")
+        raise ModelError(f"unknown contact '{name}'; contacts: {', '.join(names)}")
 
     @property
     def contact_names(self):

@@ -147,7 +147,7 @@ class _CornerHeights:
             starts.append(sum(len(p) for p in points))
             points.append(in_joint)
             owner += [slot[c.joint_id]] * len(in_joint)
-            radius.append(c.size[0] if c.kind == 'sphere' else 0.0)
+            radius.append(c.radius)
         self.points = np.vstack(points)                     # (N, 3) in joint frames
         self.owner = np.array(owner)
         self.starts = np.array(starts)

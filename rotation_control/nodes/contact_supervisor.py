@@ -32,7 +32,7 @@ class ContactSupervisorNode(Node):
         self.p = Parameters(self, PARAMETERS)   # self.p(name): the value (floats as floats)
         self.step = behavior_step(self)
         self.robot = self.step.robot
-        self.candidates = [c.name for c in self.robot.contacts if not c.is_head]
+        self.candidates = [c.name for c in self.robot.contacts if not c.held_out]
         self.pub = self.create_publisher(String, '/active_contacts', qos.STATE,
                                          event_callbacks=qos.quiet_publisher())
         self.last = None

@@ -247,7 +247,7 @@ class RunTopics:
         self._ticks += 1
         if 'contact_active' in values:
             active = [names[k] for k, a in enumerate(values['contact_active']) if a > 0.5]
-            candidates = [c.name for c in self.robot.contacts if not c.is_head]
+            candidates = [c.name for c in self.robot.contacts if not c.held_out]
             touching = [names[k] for k, f in enumerate(values['contact_forces']) if np.any(f != 0)]
             out.append(('/active_contacts', {'data': json.dumps(
                 {'stamp_ns': t_ns, 'active': active, 'candidates': candidates})}))

@@ -16,7 +16,7 @@ import pinocchio as pin
 from rotation_control.errors import SimulationError
 from rotation_control.sim.backend import (DEFAULT_CONTROL_DT, ContactForces, SimBackend, SimState,
                                           actuator_torque)
-from rotation_control.sim.mujoco_scene import FREE_JOINT, build_spec
+from rotation_control.sim.mujoco_scene import FREE_JOINT, build_spec, compile_spec
 
 WATCHED_WARNINGS = ('mjWARN_BADQACC', 'mjWARN_BADQPOS', 'mjWARN_BADQVEL', 'mjWARN_BADCTRL',
                     'mjWARN_CONTACTFULL', 'mjWARN_CNSTRFULL')
@@ -39,7 +39,7 @@ class MujocoBackend(SimBackend):
         self.physics_dt = control_dt / self.substeps
         self.spec = spec if spec is not None else build_spec(robot, self.physics_dt)
         self.spec.option.timestep = self.physics_dt
-        self.model = self.spec.compile()
+        self.model = compile_spec(self.spec, robot)
         self.data = mujoco.MjData(self.model)
         free = self.model.joint(FREE_JOINT)
         self._qpos0, self._qvel0 = int(free.qposadr[0]), int(free.dofadr[0])

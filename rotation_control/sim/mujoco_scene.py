@@ -8,6 +8,7 @@ between the robot and the environment (no self-collision, as in
 the LCP simulator); every geom gets the robot config's friction coefficient.
 """
 import re
+import xml.etree.ElementTree as ET
 
 import mujoco
 import numpy as np
@@ -22,7 +23,9 @@ def _with_floating_root(urdf_text, root_link):
              f'<joint name="{FREE_JOINT}" type="floating"><parent link="world"/>'
              f'<child link="{root_link}"/></joint>')
     # Keep every joint and fixed link as its own body; collision geometry only.
-    mujoco_tag = '<mujoco><compiler fusestatic="false" discardvisual="true"/></mujoco>'
+    # Mesh paths are absolute (model/mesh_paths.py): MuJoCo must not strip them to file names.
+    mujoco_tag = ('<mujoco><compiler fusestatic="false" discardvisual="true" strippath="false"/>'
+                  '</mujoco>')
     text, n = re.subn(r'(<robot\b[^>]*>)', r'\1' + mujoco_tag + world, urdf_text, count=1)
     if n != 1:
         raise ModelError('the URDF has no <robot> element')
@@ -38,10 +41,13 @@ def build_spec(robot, physics_dt=0.002, ground=True, terrain=None):
         ground: add the ground plane z = 0.
         terrain: a :class:`rotation_control.sim.terrain.Terrain` to add instead of the ground.
     """
+    text = _unique_collision_names(robot.resolved_urdf_text(robot.urdf_text), robot)
     try:
-        spec = mujoco.MjSpec.from_string(_with_floating_root(robot.urdf_text, robot.root_link))
+        spec = mujoco.MjSpec.from_string(_with_floating_root(text, robot.root_link))
     except ValueError as exc:
-        raise ModelError(f'{robot.urdf_path}: MuJoCo cannot import the URDF: {exc}') from exc
+        raise ModelError(f'{robot.urdf_path}: MuJoCo cannot import the URDF: '
+                         f'{_one_line(exc)}') from None
+    _name_collision_geoms(spec, robot)
     # URDF visuals were dropped at import; keep our own visual assets (textures) from here on.
     spec.compiler.discardvisual = False
     spec.option.timestep = physics_dt
@@ -75,6 +81,49 @@ def build_spec(robot, physics_dt=0.002, ground=True, terrain=None):
     elif ground:
         add_ground(spec, robot.friction)
     return spec
+
+
+def _one_line(exc):
+    """An exception's message on one line (MuJoCo's span several)."""
+    return ' '.join(str(exc).split())
+
+
+def _unique_collision_names(urdf_text, robot):
+    """The URDF text with each <collision> named as the robot model names it (MuJoCo warns on
+    stderr about a repeated name and leaves that geom unnamed)."""
+    root = ET.fromstring(urdf_text)
+    for link in root.findall('link'):
+        for i, col in enumerate(link.findall('collision')):
+            name = robot.collision_names.get((link.get('name'), i))
+            if name is not None:
+                col.set('name', name)
+    return ET.tostring(root, encoding='unicode')
+
+
+def _name_collision_geoms(spec, robot):
+    """Give each link's geoms the robot model's collision names, in URDF order (MuJoCo leaves an
+    unnamed <collision> unnamed and keeps a repeated name, which would not compile)."""
+    for body in spec.bodies:
+        names = [n for (link, _), n in sorted(robot.collision_names.items()) if link == body.name]
+        geoms = list(body.geoms)
+        if not names and not geoms:
+            continue
+        if len(geoms) != len(names):
+            raise ModelError(f"{robot.urdf_path}: link '{body.name}' has {len(names)} <collision> "
+                             f'elements but MuJoCo imported {len(geoms)} geoms from it')
+        for geom, name in zip(geoms, names):
+            geom.name = name
+
+
+def compile_spec(spec, robot):
+    """``spec.compile()``, a MuJoCo compile error (a mesh it cannot read, a degenerate inertia)
+    as a ModelError naming the URDF."""
+    try:
+        return spec.compile()
+    except ValueError as exc:
+        raise ModelError(f'{robot.urdf_path}: MuJoCo cannot compile the model: {_one_line(exc)}; '
+                         'MuJoCo reads STL, OBJ and MSH meshes (not DAE) and needs every link '
+                         'with mass to have a positive-definite inertia') from None
 
 
 def add_ground(spec, friction, name='ground'):

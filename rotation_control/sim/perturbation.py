@@ -310,8 +310,7 @@ def _contact_points(robot, q):
     for c in robot.contacts:
         frame = data.oMi[c.joint_id] * c.placement
         pts = (frame.rotation @ c.corners_local().T).T + frame.translation
-        if c.kind == 'sphere':
-            pts = pts - np.array([0.0, 0.0, c.size[0]])
+        pts = pts - np.array([0.0, 0.0, c.radius])
         points.append(pts)
     return np.vstack(points)
 

@@ -1,7 +1,9 @@
 """Collision detection of the robot's spheres and boxes against the terrain (Section IV).
 
-Every robot primitive becomes contact *points with a radius*: a sphere is its centre with its
-radius, a box is its 8 corners with radius 0. Each point is tested against each terrain item
+Every robot collision shape becomes contact *points with a radius*
+(:mod:`rotation_control.model.contact_geometry`): a sphere is its centre with its radius, a
+capsule its two end centres with its radius, a box its 8 corners, a cylinder its rim points and
+a mesh its convex hull's support points, with radius 0. Each point is tested against each terrain item
 and yields (point on the robot, outward terrain normal n, signed gap phi [m], phi < 0 when
 penetrating) when phi is below a search margin; the constraint rows keep the ones that can close
 within the step (speculative contacts, :mod:`.rows`).
@@ -55,12 +57,11 @@ class RobotPoints:
         geom, joint, local, radius, slot = [], [], [], [], []
         for g, c in enumerate(contacts):
             rot, trans = np.array(c.placement.rotation), np.array(c.placement.translation)
-            corners = np.zeros((1, 3)) if c.kind == 'sphere' else _SIGNS * c.size
-            for s, corner in enumerate(corners):
+            for s, corner in enumerate(c.corners_local()):
                 geom.append(g)
                 joint.append(c.joint_id)
                 local.append(rot @ corner + trans)
-                radius.append(c.size[0] if c.kind == 'sphere' else 0.0)
+                radius.append(c.radius)
                 slot.append(s)
         return cls(np.array(geom, dtype=np.int64), np.array(joint, dtype=np.int64),
                    np.array(local, dtype=float).reshape(-1, 3), np.array(radius, dtype=float),
