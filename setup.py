@@ -40,7 +40,10 @@ TEST = [
     'pytest>=7',
     'rosbags>=0.10',          # an independent reader of our MCAP recordings
     'colcon-common-extensions>=0.3', 'colcon-ros>=0.5',   # the colcon build test
+    'example-robot-data>=4.1',  # TALOS, the third-party humanoid of config/robots/talos.yaml
 ]
+# Third-party robot descriptions the example robot configs (config/robots/) load.
+ROBOTS = ['example-robot-data>=4.1']
 
 setup(
     name=PACKAGE,
@@ -52,12 +55,13 @@ setup(
         ('share/' + PACKAGE + '/launch', glob('launch/*.launch.py')),
         ('share/' + PACKAGE + '/config', glob('config/*.yaml')),
         ('share/' + PACKAGE + '/config/graphs', glob('config/graphs/*.yaml')),
+        ('share/' + PACKAGE + '/config/robots', glob('config/robots/*.yaml')),
         ('share/' + PACKAGE + '/config/motions', glob('config/motions/*.yaml')),
         ('share/' + PACKAGE + '/config/foxglove', glob('config/foxglove/*.json')),
         ('share/' + PACKAGE + '/urdf', glob('urdf/*.urdf')),
     ],
     install_requires=['setuptools'],
-    extras_require={'core': CORE, 'ros-wheels': ROS_WHEELS, 'test': TEST},
+    extras_require={'core': CORE, 'ros-wheels': ROS_WHEELS, 'test': TEST, 'robots': ROBOTS},
     zip_safe=True,
     maintainer='rotation_control developers',
     maintainer_email='dev@rotation-control.invalid',

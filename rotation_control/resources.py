@@ -55,12 +55,19 @@ def urdf_path(name):
     return _data_file('URDF', 'urdf/', name, '*.urdf')
 
 
+def _robot_config_candidates():
+    """YAML files that may be robot configs: config/*.yaml, then config/robots/*.yaml (the
+    example configs of third-party robots, e.g. talos)."""
+    config = share_dir() / 'config'
+    return sorted(config.glob('*.yaml')) + sorted((config / 'robots').glob('*.yaml'))
+
+
 def robot_names():
-    """Names of the robot configs under config/ (the YAML files with a top-level ``urdf`` key):
-    ``humanoid`` (RC-1), ``hc1`` (HC-1), ..."""
+    """Names of the robot configs under config/ and config/robots/ (the YAML files with a
+    top-level ``urdf`` key): ``humanoid`` (RC-1), ``hc1`` (HC-1), ``talos``, ..."""
     import yaml
     names = []
-    for path in sorted((share_dir() / 'config').glob('*.yaml')):
+    for path in _robot_config_candidates():
         try:
             data = yaml.safe_load(path.read_text())
         except yaml.YAMLError:
@@ -80,7 +87,7 @@ def robot_config_path(name):
     if stem is None and path.parent == Path('.'):
         stem = path.name
     if stem is not None and stem in robot_names():
-        return share_dir() / 'config' / f'{stem}.yaml'
+        return next(p for p in _robot_config_candidates() if p.stem == stem)
     names = robot_names()
     raise ConfigError(f"unknown robot '{name}': robot config '{name}' not found; valid names: "
                       f"{', '.join(names)} (humanoid is RC-1, hc1 is HC-1; in config/: "

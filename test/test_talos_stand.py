@@ -1,0 +1,64 @@
+"""TALOS from the example-robot-data wheel stands under the whole-body QP at 60 Hz in MuJoCo and in
+the LCP simulator: its URDF unedited (package:// meshes, every collision a mesh or a cylinder),
+config/robots/talos.yaml written for it, config/wbc.yaml and config/behaviors.yaml as for RC-1.
+
+The thresholds are HC-1's stand test's, fractions of the robot's height and weight.
+"""
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from rotation_control.behaviors import make_behavior
+from rotation_control.model import RobotModel
+from rotation_control.runner import Runner
+from rotation_control.sim import make_backend
+
+
+@pytest.fixture(scope='module')
+def talos():
+    return RobotModel.load('talos')
+
+
+def test_talos_loads_unedited(talos):
+    """The wheel's URDF as it is: 32 joints, about 90 kg; every collision is a candidate (mesh
+    hulls and cylinders); the standing pose puts the base where talos.srdf's half_sitting does
+    (1.019 m, from the mesh soles' support points)."""
+    assert talos.na == 32
+    assert 80.0 < talos.mass < 100.0
+    kinds = {c.kind for c in talos.contacts}
+    assert {'mesh', 'cylinder'} <= kinds
+    assert len(talos.contacts) == len(talos.collision_names)
+    q = talos.standing_configuration()
+    assert q[2] == pytest.approx(1.01927, abs=0.005)
+
+
+def base_tilt(q):
+    """Angle [rad] between the base's z axis and the world's vertical."""
+    rotation = pin.Quaternion(q[6], q[3], q[4], q[5]).toRotationMatrix()
+    return float(np.arccos(np.clip(rotation[2, 2], -1.0, 1.0)))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('sim', ['mujoco', 'lcp'])
+def test_talos_stands_20_s_at_60_hz(talos, sim):
+    """20 s of QP standing at 60 Hz: no QP failure, only the feet touch and both stay in the
+    control, the CM within 3 % of its height and 2 % of the robot's height horizontally, still at
+    the end, the feet carrying the weight. The base leans back to a steady tilt (docs/
+    bring_your_own_humanoid.md: the pose tracker's offset at config/wbc.yaml's gains), bounded
+    here at 0.25 rad."""
+    log = Runner(talos, make_backend(sim, talos, control_dt=1 / 60),
+                 make_behavior('stand', talos, dt=1 / 60, sim=sim)).run(20.0)
+    assert len(log['t']) == 1200
+    feet = talos.foot_contacts
+    others = np.delete(np.linalg.norm(log['contact_forces'], axis=2), feet, axis=1)
+    assert others.max() == 0.0
+    assert log['qp_ok'].all()
+    assert (log['contact_active'][:, feet] == 1).all()
+    com = log['com']
+    assert com[:, 2].min() > 0.97 * com[0, 2]
+    assert np.abs(com[:, :2] - com[0, :2]).max() < 0.02 * talos.height
+    speed = np.linalg.norm(log['L'][-60:], axis=1) / talos.mass
+    assert speed.max() < 0.01 * talos.height
+    assert max(base_tilt(q) for q in log['q']) < 0.25
+    support = log['contact_forces'][-300:, feet, 2].sum(axis=1).mean()
+    assert support == pytest.approx(talos.mass * 9.81, rel=0.02)
