@@ -28,27 +28,15 @@ forward_roll:         # Sections V-VIII-A: AV and CM velocity set once; style fr
     # back. The roll axis keeps the paper's unit weight and no spring.
     angular_momentum: {kp: [100.0, 0.0, 100.0], kd: [20.0, 8.0, 20.0],
                        weight: [30.0, 1.0, 30.0]}
-    # Blend gains per joint (Eq. 6 scales them by the joint's diagonal inertia, which on these
-    # light, armature-dominated joints leaves the paper's single gain far too soft): the arms act as
-    # struts that carry the whole body on the hands past inverted -- the only thing keeping the
-    # tucked head off the ground there -- so they are stiffest; hip, knee and ankle pitch push the
-    # hips up and over and hold the tuck; the waist holds the rounded back. kd = 2 sqrt(kp).
-    blend:
-      kp: {default: 100.0, waist_pitch: 600.0,
-           l_shoulder_pitch: 1000.0, r_shoulder_pitch: 1000.0, l_shoulder_roll: 1000.0,
-           r_shoulder_roll: 1000.0, l_elbow: 1000.0, r_elbow: 1000.0,
-           l_hip_pitch: 400.0, r_hip_pitch: 400.0, l_knee: 400.0, r_knee: 400.0,
-           l_ankle_pitch: 400.0, r_ankle_pitch: 400.0}
-      kd: {default: 20.0, waist_pitch: 49.0,
-           l_shoulder_pitch: 63.2, r_shoulder_pitch: 63.2, l_shoulder_roll: 63.2,
-           r_shoulder_roll: 63.2, l_elbow: 63.2, r_elbow: 63.2,
-           l_hip_pitch: 40.0, r_hip_pitch: 40.0, l_knee: 40.0, r_knee: 40.0,
-           l_ankle_pitch: 40.0, r_ankle_pitch: 40.0}
+    # Blend gains per joint are the robot's: its config's behaviors.forward_roll.controller.blend
+    # (config/humanoid.yaml, config/hc1.yaml); config/wbc.yaml's single gains elsewhere.
     # Section VI inclusion test at roll scale: a contact joins the control only when the naive
     # pass puts on it about a quarter of the body weight or more (or a torque about the CM);
     # lightly loaded feet in a hands-and-feet stance are left to the physics instead of being held
     # still by the zero-work condition, which otherwise stalls the roll there.
-    supervisor: {force_threshold: 14.0, torque_threshold: 0.5}
+    # (RC-1: 14 N and 0.5 N·m, as fractions of m g and m g l: control/body_scale.py)
+    supervisor: {force_threshold: {weight_fraction: 0.36405999708752007},
+                 torque_threshold: {weight_height_fraction: 0.02293146870039809}}
     zero_work: {weight: 1000.0}
     # Not in the paper (control/objectives/symmetry.py): mirrored joint pairs pulled together. The
     # roll amplifies any left/right difference (MuJoCo's first step turns a 1e-5 rad hip-roll
@@ -59,14 +47,14 @@ forward_roll:         # Sections V-VIII-A: AV and CM velocity set once; style fr
     # The arms swing fast relative to the spinning trunk when the hands leave the ground: a
     # velocity damper brakes a joint this long ahead of its limit instead of in the last tick.
     joint_limits: {horizon: 0.1}
-  # Success of a run (rotation_control.roll_metrics.roll_checks; `sweep`, the roll's tests):
-  # which contact geometry is the back, shoulders or pelvis (each cycle rolls over one of them).
-  checks:
-    back_contacts: [pelvis, pelvis_back, back_upper, back_lower, l_shoulder, r_shoulder]
+  # Success of a run (rotation_control.roll_metrics.roll_checks; `sweep`, the roll's tests): the
+  # robot's config names its back contacts (behaviors.forward_roll.checks.back_contacts).
+  checks: {}
   # What the LCP simulator's rigid contacts ask to differ (README, LCP simulator): MuJoCo's soft
-  # contact lets the crouch's pitched soles sink into the 5 mm contact margin, so the controller
-  # holds each foot on all its corners; ours keeps the toes a few mm up, and with 5 mm the QP held
-  # the heels only. 9 mm was found by a scan of 4-20 mm (README: the neighbours fail).
+  # contact lets the crouch's pitched soles sink into the contact margin (5 mm on RC-1), so the
+  # controller holds each foot on all its corners; ours keeps the toes a few mm up, and with 5 mm
+  # the QP held the heels only. 9 mm on RC-1 was found by a scan of 4-20 mm (README: the
+  # neighbours fail).
   by_sim:
     lcp:
-      controller: {contact_margin: 0.009}
+      controller: {contact_margin: {height_fraction: 0.015873015873015872}}   # RC-1: 9 mm

@@ -35,6 +35,32 @@ controller:
       r_ankle_pitch: {kp: 60.0, kd: 0.8}
       waist_pitch: {kp: 60.0, kd: 0.8}
 
+# This robot's settings of single behaviors, merged over their sections of config/behaviors.yaml
+# (a `controller:` section by section).
+behaviors:
+  forward_roll:
+    # which contact geometry is the back, shoulders or pelvis (each cycle rolls over one of them)
+    checks:
+      back_contacts: [pelvis, pelvis_back, back_upper, back_lower, l_shoulder, r_shoulder]
+    controller:
+      # Blend gains per joint (Eq. 6 scales them by the joint's diagonal inertia, which on these
+      # light, armature-dominated joints leaves the paper's single gain far too soft): the arms
+      # act as struts that carry the whole body on the hands past inverted -- the only thing
+      # keeping the tucked head off the ground there -- so they are stiffest; hip, knee and ankle
+      # pitch push the hips up and over and hold the tuck; the waist holds the rounded back.
+      # kd = 2 sqrt(kp).
+      blend:
+        kp: {default: 100.0, waist_pitch: 600.0,
+             l_shoulder_pitch: 1000.0, r_shoulder_pitch: 1000.0, l_shoulder_roll: 1000.0,
+             r_shoulder_roll: 1000.0, l_elbow: 1000.0, r_elbow: 1000.0,
+             l_hip_pitch: 400.0, r_hip_pitch: 400.0, l_knee: 400.0, r_knee: 400.0,
+             l_ankle_pitch: 400.0, r_ankle_pitch: 400.0}
+        kd: {default: 20.0, waist_pitch: 49.0,
+             l_shoulder_pitch: 63.2, r_shoulder_pitch: 63.2, l_shoulder_roll: 63.2,
+             r_shoulder_roll: 63.2, l_elbow: 63.2, r_elbow: 63.2,
+             l_hip_pitch: 40.0, r_hip_pitch: 40.0, l_knee: 40.0, r_knee: 40.0,
+             l_ankle_pitch: 40.0, r_ankle_pitch: 40.0}
+
 # Named poses by joint name [rad]; joints not named are 0. The base is placed by the caller.
 poses:
   stand:

@@ -26,17 +26,20 @@ zero_work:                    # v_{t+h} = J (v + h a) -> 0, weight W_v = normali
                               #   balance against the momentum and torque terms at any size;
                               #   `weight:` instead sets W_v itself
 symmetry:                     # not in the paper: I_p (a_l - s a_r) = I_p (-kp d - kd d_dot) for each
-  weight: 0.0                 #   mirrored joint pair l_*/r_*, d = theta_l - s theta_r; 0 = off
+  weight: 0.0                 #   mirrored joint pair (model/mirror_joints.py), d = theta_l - s theta_r; 0 = off
   kp: 100.0                   # 1/s²
   kd: 20.0                    # 1/s
 joint_limits:                 # position limits as bounds on the joint accelerations
   margin: 0.02                # rad kept clear of each limit
   horizon: null               # s: the new joint rate may not carry a joint past its margin within
                               #   this time; null = one control period (the position after the step)
-contact_margin: 0.005         # m: candidate points this close to the ground may push
+# Sizes as fractions of the robot (control/body_scale.py): of its height l, its weight m g, or
+# m g l; RC-1 (3.92 kg, 0.567 m) gets the 5 mm, 1 N and 0.1 N·m these were set as.
+contact_margin: {height_fraction: 0.008818342151675486}   # candidate points this close to the
+                              #   ground may push: 0.88 % of l
 supervisor:                   # Section VI inclusion test
-  force_threshold: 1.0        # N
-  torque_threshold: 0.1       # N·m about the CM
+  force_threshold: {weight_fraction: 0.02600428550625143}            # 2.6 % of m g
+  torque_threshold: {weight_height_fraction: 0.004586293740079618}   # 0.46 % of m g l, about the CM
 solver: proxqp                # the QP solver: proxqp (ProxSuite's dense ProxQP, warm-started per
                               #   problem size) or daqp (DAQP's dual active set; README, bench wbc)
 eliminate_torques: true       # solve the QP over (gamma, a, lambda), tau substituted from Eq. 2's

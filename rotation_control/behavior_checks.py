@@ -48,6 +48,9 @@ def judge(behavior, log, robot, config='behaviors.yaml'):
         raise unknown_choice('behavior with success checks', behavior, CHECKS)
     configs, _ = load_yaml(config)
     settings = dict((configs.get(behavior) or {}).get('checks') or {})
+    # the robot's own (its config's behaviors.<behavior>.checks: names of its contacts)
+    own = getattr(robot, 'behavior_settings', {}).get(behavior) or {}
+    settings.update(own.get('checks') or {})
     fn = CHECKS[behavior]
     checks = fn(log, robot, settings) if fn is _roll else fn(log, robot, **settings)
     return {'passed': all(c['passed'] for c in checks.values()), 'checks': checks}

@@ -171,6 +171,10 @@ def check_robot_config(config, where):
         value = config.get(key, [])
         if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
             raise BadInput(f"{where}: '{key}' must be a list of names, got {value!r}")
+    behaviors = config.get('behaviors', {}) or {}
+    if not isinstance(behaviors, dict) or not all(isinstance(v, dict) for v in behaviors.values()):
+        raise BadInput(f"{where}: 'behaviors' must map behavior names to settings, e.g. "
+                       f"{{forward_roll: {{controller: {{...}}}}}}; got {behaviors!r}")
     poses = config.get('poses', {}) or {}
     if not isinstance(poses, dict):
         raise BadInput(f"{where}: 'poses' must map pose names to {{joint: angle}}, got {poses!r}")

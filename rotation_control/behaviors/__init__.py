@@ -34,7 +34,31 @@ def make_behavior(name, robot, config='behaviors.yaml', dt=1 / 60, sim=None):
     configs, path = load_yaml(config)
     module_name, cls_name = BEHAVIORS[name].split(':')
     cls = getattr(importlib.import_module(module_name), cls_name)
-    return cls(robot, behavior_section(configs.get(name, {}), sim, path), path, dt=dt)
+    section = robot_behavior_section(configs.get(name, {}), robot, name)
+    return cls(robot, behavior_section(section, sim, path), path, dt=dt)
+
+
+def merge_controller(base, layer):
+    """Controller settings `layer` over `base`, section by section (a section's entries key by
+    key: a robot's blend gains replace the behavior's blend gains, nothing else)."""
+    out = dict(base or {})
+    for key, value in (layer or {}).items():
+        out[key] = ({**out[key], **value} if isinstance(value, dict) and isinstance(out.get(key), dict)
+                    else value)
+    return out
+
+
+def robot_behavior_section(section, robot, name):
+    """A behavior's config section with the robot config's ``behaviors: {name: {...}}`` entry
+    merged over it (its ``controller`` section by section): per-robot settings of a behavior,
+    such as gains keyed by the robot's joint names, live in the robot's config."""
+    own = dict(getattr(robot, 'behavior_settings', {}).get(name) or {})
+    if not own:
+        return section
+    section = dict(section)
+    for key, value in own.items():
+        section[key] = merge_controller(section.get(key), value) if key == 'controller' else value
+    return section
 
 
 def behavior_section(section, sim, where='behaviors.yaml'):

@@ -17,7 +17,10 @@ class QpBehavior:
     def __init__(self, robot, config, config_file='<config>', dt=1 / 60):
         self.robot = robot
         self.config = config
-        self.controller = WholeBodyController(robot, load_config(config.get('controller'), robot=robot), dt)
+        from rotation_control.behaviors import merge_controller
+        own = (getattr(robot, 'behavior_settings', {}).get(self.name) or {}).get('controller')
+        controller = merge_controller(config.get('controller'), own)   # the robot's own last
+        self.controller = WholeBodyController(robot, load_config(controller, robot=robot), dt)
         self.last = None
         self._targets = None
 

@@ -22,6 +22,7 @@ from rotation_control._jit import njit
 from rotation_control.config_files import load_yaml
 from rotation_control.control.actuator_limits import envelope_torque_bounds
 from rotation_control.control.contact_points import ContactPointFinder
+from rotation_control.control.body_scale import scaled
 from rotation_control.control.contact_supervisor import ContactSupervisor, geometry_wrenches
 from rotation_control.control.objectives.blend_tracker import BlendObjective
 from rotation_control.control.objectives.momentum import (AngularMomentumObjective,
@@ -91,6 +92,16 @@ def _resolve_gains(cfg, where):
     return cfg
 
 
+def _scaled_settings(cfg, robot, where='controller config'):
+    """`cfg` with the contact margin [m] and the supervisor's thresholds [N], [N m] for `robot`
+    (given as fractions of its height and weight: control/body_scale.py)."""
+    cfg = dict(cfg)
+    cfg['contact_margin'] = scaled(cfg['contact_margin'], robot, f'{where}: contact_margin')
+    cfg['supervisor'] = {key: scaled(value, robot, f'{where}: supervisor.{key}')
+                         for key, value in cfg['supervisor'].items()}
+    return cfg
+
+
 def zero_work_weight(robot, section):
     """W_v of the zero-work objective: ``weight`` as given, or ``normalised_weight`` x (m l)^2
     with the robot's mass m [kg] and height l [m] (:attr:`RobotModel.height`), so one setting
@@ -151,7 +162,8 @@ class WholeBodyController:
 
     def __init__(self, robot, config=None, dt=1 / 60, solver=None):
         self.robot, self.dt = robot, float(dt)
-        self.config = cfg = load_config(robot=robot) if config is None else config
+        cfg = load_config(robot=robot) if config is None else config
+        self.config = cfg = _scaled_settings(cfg, robot)
         self.objectives = [
             LinearMomentumObjective(**cfg['linear_momentum']),
             AngularMomentumObjective(**cfg['angular_momentum']),

@@ -111,6 +111,8 @@ class RobotModel:
         self.geometry = geometry
         self._apply_actuators(config)
         self.controller = dict(config.get('controller') or {})   # over config/wbc.yaml
+        # per behavior, over its section of config/behaviors.yaml (behaviors/__init__.py)
+        self.behavior_settings = dict(config.get('behaviors') or {})
         self.push_link = config.get('push_link')   # link the push-recovery experiment pushes
         if self.push_link is not None:
             self._check_links([self.push_link], 'push_link')

@@ -6,8 +6,8 @@ its mirror-antisymmetric modes: the supervisor's hard thresholds split a near-sy
 contacts (one foot held by the zero-work condition, the other left to the physics) and the
 one-sided control tips the body out of the sagittal plane, so a difference of 1e-5 rad between the
 hips grows to a fall within two cycles (README, forward roll). This objective acts on the joints'
-part of that mode: for every mirrored pair of joints ``l_<name>``/``r_<name>`` it drives the
-pair's difference d = theta_l - s theta_r to zero with a spring-damper on the accelerations,
+part of that mode: for every mirrored pair of joints (found from the model's structure, not
+from names: model/mirror_joints.py) it drives the pair's difference d = theta_l - s theta_r to zero with a spring-damper on the accelerations,
 
     E_S = 1/2 sum_pairs w ||I_p ((a_l - s a_r) - (-kp d - kd d_dot))||^2,
 
@@ -27,51 +27,20 @@ It has no target from the behavior: ``weight: 0`` (config/wbc.yaml's default) le
 controller altogether.
 """
 import numpy as np
-import pinocchio as pin
 
 from rotation_control._jit import njit
 from rotation_control.control.objectives import term
+from rotation_control.model.mirror_joints import structural_pairs
 
 MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) plane
 
 
-def mirror_pairs(robot, prefixes=('l_', 'r_'), tolerance=1e-6):
-    """Mirrored joint pairs of `robot`: (left indices, right indices, signs), arrays of shape (p,).
-
-    A joint ``l_<name>`` pairs with ``r_<name>``. The sign s makes theta_l = s theta_r the mirror
-    image: with both joints' world axes u_l, u_r in the neutral configuration, the reflection M of
-    a rotation about u_l by theta is the rotation about -M u_l (an axis is a pseudovector) by
-    theta, so s = -u_r . (M u_l), which must be +-1 (an error otherwise: the model is not
-    mirror-symmetric there).
-    """
-    left, right = prefixes
-    names = list(robot.joint_names)
-    model = robot.model
-    data = model.createData()
-    q0 = pin.neutral(model)
-    pin.computeJointJacobians(model, data, q0)
-    il, ir, signs = [], [], []
-    for i, name in enumerate(names):
-        if not name.startswith(left) or right + name[len(left):] not in names:
-            continue
-        j = names.index(right + name[len(left):])
-        u_l, u_r = _world_axis(model, data, name), _world_axis(model, data, names[j])
-        s = -float(u_r @ (MIRROR @ u_l))
-        if abs(abs(s) - 1.0) > tolerance:
-            raise ValueError(f"joints {name} and {names[j]} are not mirror images "
-                             f"(axes {u_l.round(3)}, {u_r.round(3)})")
-        il.append(i)
-        ir.append(j)
-        signs.append(np.sign(s))
-    return np.array(il, dtype=int), np.array(ir, dtype=int), np.array(signs)
-
-
-def _world_axis(model, data, joint_name):
-    """World-frame rotation axis of a one-dof revolute joint (after computeJointJacobians)."""
-    jid = model.getJointId(joint_name)
-    J = pin.getJointJacobian(model, data, jid, pin.ReferenceFrame.WORLD)
-    axis = J[3:, model.joints[jid].idx_v]
-    return axis / np.linalg.norm(axis)
+def mirror_pairs(robot):
+    """Mirrored joint pairs of `robot`: (left indices, right indices, signs), arrays of shape (p,),
+    from the model's structure, names only a hint (:func:`rotation_control.model.mirror_joints.
+    structural_pairs`: origins and axes reflected through the sagittal plane, mirror-symmetric
+    subtrees). The sign s makes theta_l = s theta_r the mirror image, s = -u_r . (M u_l)."""
+    return structural_pairs(robot)
 
 
 def pair_differences(q, v, pairs):

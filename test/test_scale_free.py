@@ -1,0 +1,118 @@
+"""Scale-free settings: one config/wbc.yaml and config/behaviors.yaml for every robot.
+
+Margins and thresholds are fractions of the robot's height and weight (RC-1 keeps its 5 mm, 1 N,
+0.1 N·m, 14 N and 0.5 N·m); left/right joint pairs come from the model's structure, not names;
+the global configs name no joint or contact of any robot; a robot config naming a joint its
+URDF lacks is the one-paragraph error.
+"""
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import yaml
+
+from rotation_control.behaviors import make_behavior
+from rotation_control.control.objectives.symmetry import mirror_pairs
+from rotation_control.control.wbc_controller import WholeBodyController
+from rotation_control.model import RobotModel
+from rotation_control.resources import share_dir
+from test_graph_support import next_domain, ros_env
+
+ROBOTS = ('humanoid', 'hc1', 'talos')
+
+
+@pytest.fixture(scope='module')
+def robots():
+    return {name: RobotModel.load(name) for name in ROBOTS}
+
+
+def test_rc1_keeps_its_absolute_settings(robots):
+    """RC-1 gets what the settings were before they were fractions."""
+    rc1 = robots['humanoid']
+    stand = WholeBodyController(rc1)
+    assert stand.config['contact_margin'] == pytest.approx(0.005, rel=1e-12)
+    assert stand.supervisor.force_threshold == pytest.approx(1.0, rel=1e-12)
+    assert stand.supervisor.torque_threshold == pytest.approx(0.1, rel=1e-12)
+    roll = make_behavior('forward_roll', rc1, sim='mujoco').controller
+    assert roll.supervisor.force_threshold == pytest.approx(14.0, rel=1e-12)
+    assert roll.supervisor.torque_threshold == pytest.approx(0.5, rel=1e-12)
+    lcp = make_behavior('forward_roll', rc1, sim='lcp').controller
+    assert lcp.config['contact_margin'] == pytest.approx(0.009, rel=1e-12)
+
+
+def test_settings_scale_with_height_and_weight(robots):
+    """Each robot's margin over its height and thresholds over m g (m g l) are RC-1's ratios."""
+    ratios = set()
+    for robot in robots.values():
+        c = WholeBodyController(robot)
+        weight = robot.mass * np.linalg.norm(robot.gravity)
+        ratios.add((round(c.config['contact_margin'] / robot.height, 12),
+                    round(c.supervisor.force_threshold / weight, 12),
+                    round(c.supervisor.torque_threshold / (weight * robot.height), 12)))
+    assert len(ratios) == 1
+
+
+def test_a_scaled_setting_of_the_wrong_form_is_a_clear_error(robots):
+    from rotation_control.control.wbc_controller import load_config
+    from rotation_control.errors import ConfigError
+    cfg = load_config({'contact_margin': {'metres': 0.01}})
+    with pytest.raises(ConfigError, match='contact_margin: a scaled setting is one of'):
+        WholeBodyController(robots['humanoid'], cfg)
+
+
+def test_pairs_come_from_structure_not_names(robots, tmp_path):
+    """RC-1 with every joint renamed to an opaque name pairs the same joints with the same
+    signs; HC-1's pairs are its l_/r_ joints; TALOS's are its *_left_*/*_right_* joints."""
+    rc1 = robots['humanoid']
+    text = rc1.urdf_path.read_text()
+    for k, name in enumerate(rc1.joint_names):
+        text = re.sub(rf'(<joint\s+name=")({name})(")', rf'\g<1>j{k:02d}\3', text)
+    urdf = tmp_path / 'opaque.urdf'
+    urdf.write_text(text)
+    opaque = RobotModel.from_config({'urdf': str(urdf), 'root_link': rc1.root_link,
+                                     'feet': dict(rc1.feet)}, tmp_path / 'opaque.yaml')
+    assert opaque.joint_names == tuple(f'j{k:02d}' for k in range(rc1.na))
+    for a, b in zip(mirror_pairs(opaque), mirror_pairs(rc1)):
+        np.testing.assert_array_equal(a, b)
+    il, ir, _ = mirror_pairs(rc1)
+    assert {rc1.joint_names[i] for i in il} == {n for n in rc1.joint_names if n.startswith('l_')}
+    talos = robots['talos']
+    il, ir, s = mirror_pairs(talos)
+    names = talos.joint_names
+    assert {names[i] for i in il} == {n for n in names if '_left' in n}
+    assert all(names[j] == names[i].replace('_left', '_right') for i, j in zip(il, ir))
+    assert set(np.abs(s)) == {1.0}
+
+
+def test_global_configs_name_no_joint_or_contact(robots):
+    """config/wbc.yaml and config/behaviors.yaml hold no joint, link or collision name of any
+    robot: per-robot settings live in the robot's config."""
+    names = set()
+    for robot in robots.values():
+        names |= set(robot.joint_names) | {c.name for c in robot.contacts}
+        names |= {c.link for c in robot.contacts}
+    for file in ('wbc.yaml', 'behaviors.yaml'):
+        data = yaml.safe_load((share_dir() / 'config' / file).read_text())
+        words = set(re.findall(r'[A-Za-z_][A-Za-z0-9_]*', yaml.safe_dump(data)))
+        assert not (words & names), (file, sorted(words & names))
+
+
+def test_an_unknown_joint_in_a_robot_config_is_a_one_paragraph_error(tmp_path):
+    """A robot's blend gains keyed by a joint its URDF lacks: exit 2, one stderr line naming the
+    joint and listing the robot's joints, no traceback."""
+    config = yaml.safe_load((share_dir() / 'config' / 'humanoid.yaml').read_text())
+    config['urdf'] = str(share_dir() / 'urdf' / 'humanoid.urdf')
+    config['servos'] = str(share_dir() / 'config' / 'servos.yaml')
+    config['behaviors']['forward_roll']['controller']['blend']['kp']['lumbar_pitch'] = 50.0
+    path = tmp_path / 'rc1_with_hc1_gain.yaml'
+    path.write_text(yaml.safe_dump(config))
+    done = subprocess.run([sys.executable, '-m', 'rotation_control.cli', 'run', 'forward_roll',
+                           '--robot', str(path), '--duration', '0.1'],
+                          capture_output=True, text=True, timeout=180, env=ros_env(next_domain()),
+                          cwd=tmp_path)
+    assert done.returncode == 2, done.stderr
+    lines = [line for line in done.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and 'Traceback' not in done.stderr
+    assert 'lumbar_pitch' in lines[0] and 'l_knee' in lines[0]
