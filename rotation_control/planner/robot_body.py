@@ -25,6 +25,12 @@ def feet_geometry(robot, q):
     feet = []
     for side, link in robot.feet.items():
         geometry = [c for c in robot.contacts if c.link == link and c.kind == 'box']
+        if not geometry:
+            from rotation_control.errors import ModelError
+            kinds = sorted({c.kind for c in robot.contacts if c.link == link})
+            raise ModelError(f"{robot.config_file}: foot '{link}' ({side}) has no box collision "
+                             f"(it has: {', '.join(kinds) or 'none'}); the flight planner takes "
+                             "heel, toe and sole from a foot box (docs/bring_your_own_humanoid.md)")
         for c in geometry[:1]:
             feet.append((side, c, robot.data.oMi[c.joint_id] * c.placement))
     return feet
