@@ -93,10 +93,12 @@ def test_config_naming_a_missing_link(tmp_path, humanoid_config):
               'robot.yaml', "'l_flipper'", 'l_foot')
 
 
-def test_config_without_contacts(tmp_path, humanoid_config):
-    del humanoid_config['contacts']
+def test_config_naming_a_missing_contact(tmp_path, humanoid_config):
+    """`contacts` is optional (every collision is a candidate without it); naming something that
+    is neither a link with collisions nor a collision is the one-paragraph error."""
+    humanoid_config['contacts'] = ['l_foot', 'l_flipper']
     bad_input(cli('run', 'hold', '--robot', write(tmp_path, humanoid_config), '--duration', 0.1),
-              'robot.yaml', "missing required key 'contacts'")
+              'robot.yaml', "'l_flipper'", 'l_foot')
 
 
 def test_urdf_that_does_not_parse(tmp_path, humanoid_config):

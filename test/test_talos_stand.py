@@ -60,5 +60,26 @@ def test_talos_stands_20_s_at_60_hz(talos, sim):
     speed = np.linalg.norm(log['L'][-60:], axis=1) / talos.mass
     assert speed.max() < 0.01 * talos.height
     assert max(base_tilt(q) for q in log['q']) < 0.25
+    # no joint pinned at its effort limit, no tick-to-tick chatter (a pose-damping loop that
+    # overshoots every tick alternates the rate's sign: the torso yaw at kd = 20/s reached
+    # +-78 N·m and 4 rad/s per tick; config/robots/talos.yaml)
+    assert (np.abs(log['tau']).max(axis=0) < 0.9 * talos.effort_limit).all()
+    assert np.abs(np.diff(log['v'][-300:, 6:], axis=0)).mean(axis=0).max() < 0.2
     support = log['contact_forces'][-300:, feet, 2].sum(axis=1).mean()
     assert support == pytest.approx(talos.mass * 9.81, rel=0.02)
+
+
+def test_talos_at_the_global_pose_damping_chatters_in_the_lcp(talos):
+    """Negative control for talos.yaml's torso-yaw pose damping: with config/wbc.yaml's kd = 20/s
+    on every joint, kd h diag(M) (M^-1)_ii = 2.5 > 2 on the torso yaw, and within 3 s of the LCP
+    stand that joint alternates between its effort limits."""
+    from rotation_control.control.wbc_controller import WholeBodyController, load_config
+    behavior = make_behavior('stand', talos, dt=1 / 60, sim='lcp')
+    section = dict(behavior.config.get('controller') or {})
+    section['pose'] = {'kd': 20.0}
+    behavior.controller = WholeBodyController(talos, load_config(section, robot=talos), 1 / 60)
+    log = Runner(talos, make_backend('lcp', talos, control_dt=1 / 60), behavior).run(3.0)
+    k = talos.joint_index('torso_1_joint')
+    tau = log['tau'][-60:, k]
+    assert np.abs(tau).min() > 0.9 * talos.effort_limit[k]
+    assert (np.sign(tau[1:]) != np.sign(tau[:-1])).all()

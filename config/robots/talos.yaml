@@ -16,6 +16,18 @@ feet: {left: leg_left_6_link, right: leg_right_6_link}
 # pinocchio's loadRotorParameters makes of the SRDF). Damping: the URDF's (none: 0).
 armature: {default: 0.1}
 
+# This robot's settings of the whole-body controller, over config/wbc.yaml. Eq. 6 scales the pose
+# gains by diag(M); where that overstates the joint's effective inertia 1 / (M^-1)_ii by a
+# factor r, the pose damping acts as kd r per unit inertia, and with explicit 60 Hz ticks it
+# diverges (every tick overshooting, sign alternating) once kd h r > 2. TALOS's torso yaw has
+# r = 7.5 in its standing pose (the base counter-rotates under the heavy upper body): at
+# config/wbc.yaml's kd = 20/s, kd h r = 2.5, and the LCP simulator's stand chatters at +-78 N·m
+# (its effort limit) from the 13th tick on. kd = 10/s there gives kd h r = 1.25. No other joint
+# has r above 5 (kd h r <= 1.7). RC-1's largest r is 2.4 (waist pitch, kd h r = 0.8).
+controller:
+  pose:
+    kd: {default: 20.0, torso_1_joint: 10.0}
+
 # Named poses by joint name [rad]; joints not named are 0. `stand` is talos.srdf's half_sitting.
 poses:
   stand:
