@@ -17,17 +17,15 @@ import numpy as np
 import pinocchio as pin
 
 MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) plane
-_SIDES = [(r'(^|_)l(_|$)', r'(^|_)r(_|$)'), ('left', 'right'), ('Left', 'Right'),
-          (r'^L', r'^R'), (r'L$', r'R$')]
+_SIDES = [(r'(^|_)l(_|$)', r'\1r\2'), (r'left', 'right'), (r'Left', 'Right'), (r'^L', 'R'),
+          (r'L$', 'R')]   # (left token, its right replacement)
 
 
 def _swapped(name):
     """`name` with its left token made right, or None when it has none."""
     for left, right in _SIDES:
         if re.search(left, name):
-            plain = right.replace('(^|_)', r'\1').replace('(_|$)', r'\2')
-            plain = plain.replace('^', '').replace('$', '')
-            return re.sub(left, plain, name, count=1)
+            return re.sub(left, right, name, count=1)
     return None
 
 
