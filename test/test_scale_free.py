@@ -71,7 +71,7 @@ def test_pairs_come_from_structure_not_names(robots, tmp_path):
         text = re.sub(rf'(<joint\s+name=")({name})(")', rf'\g<1>j{k:02d}\3', text)
     urdf = tmp_path / 'opaque.urdf'
     urdf.write_text(text)
-    opaque = RobotModel.from_config({'urdf': str(urdf), 'root_link': rc1.root_link,
+    opaque = RobotModel.from_config({'urdf': str(urdf), 'root_link': rc1.root_link, 'friction': 0.8,
                                      'feet': dict(rc1.feet)}, tmp_path / 'opaque.yaml')
     assert opaque.joint_names == tuple(f'j{k:02d}' for k in range(rc1.na))
     for a, b in zip(mirror_pairs(opaque), mirror_pairs(rc1)):

@@ -77,7 +77,7 @@ def acme(tmp_path):
     (tmp_path / 'vendor' / 'urdf').mkdir(parents=True)
     (tmp_path / 'vendor' / 'urdf' / 'acme.urdf').write_text(URDF)
     (tmp_path / 'configs').mkdir()
-    config = {'urdf': '../vendor/urdf/acme.urdf', 'root_link': 'body',
+    config = {'urdf': '../vendor/urdf/acme.urdf', 'root_link': 'body', 'friction': 0.8,
               'package_dirs': ['../pkgs'], 'feet': {'only': 'foot'},
               'poses': {'stand': {}}}
     return config, tmp_path / 'configs' / 'acme.yaml'
