@@ -16,7 +16,7 @@ import pytest
 import yaml
 
 from rotation_control.fault_table import CASES, FILES, table
-from test_graph_support import Processes, log_text, next_domain, ros_env
+from support.graph import Processes, log_text, next_domain, ros_env
 
 ROOT = Path(__file__).resolve().parent.parent
 BAD = [c for c in CASES if c.argv]

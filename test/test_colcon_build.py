@@ -17,8 +17,8 @@ import numpy as np
 import pytest
 import yaml
 
-from recording_support import read_all, stamp_ns
-from test_graph_support import ros_env, next_domain, wait_for
+from support.recording import read_all, stamp_ns
+from support.graph import ros_env, next_domain, wait_for
 
 REPO = Path(__file__).resolve().parents[1]
 NODES = ['hardware_interface', 'state_estimator', 'contact_supervisor', 'wbc_controller',

@@ -22,10 +22,9 @@ import time
 import numpy as np
 import pytest
 
-from test_graph_support import Probe, Processes, log_text, next_domain, wait_for
-from test_servo_bringup import _read_lines, _servo_config, start_emulator
+from support.graph import Probe, Processes, log_text, next_domain, wait_for
+from support.servo_bus import RATE, read_lines, servo_config, start_emulator
 
-RATE = 60.0
 STARTUP = 120          # s: emulator and the graph's Python processes importing, on 2 busy cores
 SETTLE = 2.0           # s of controlled standing before the first fault
 FAULT_SERVO = 5
@@ -68,7 +67,7 @@ def graph(tmp_path_factory):
     link, sim_stats, hw_stats = tmp / 'ttyDXL', tmp / 'emulator.jsonl', tmp / 'hardware.json'
     fault_file = tmp / 'faults.txt'
     fault_file.write_text('')
-    servos = _servo_config(tmp)
+    servos = servo_config(tmp)
     domain = next_domain()
     procs = Processes(domain, tmp)
     probe = None
@@ -84,7 +83,7 @@ def graph(tmp_path_factory):
 
         def standing():
             assert launcher.poll() is None, log_text(launcher)[-3000:]
-            sim = _read_lines(sim_stats)
+            sim = read_lines(sim_stats)
             controlled = [s for s in sim if any(s['tau'])]
             return controlled and controlled[-1]['t'] - controlled[0]['t'] >= SETTLE
 
@@ -169,10 +168,10 @@ def test_fault(graph, kind):
     assert 'reconnect failed' not in message and 'failed:' not in message
     assert 'recovered from' in message or level == DiagnosticStatus.OK, message
     # torque came back on: the simulated robot is being driven again
-    n = len(_read_lines(graph['sim_stats']))
-    wait_for(lambda: len(_read_lines(graph['sim_stats'])) > n + 5, 30,
+    n = len(read_lines(graph['sim_stats']))
+    wait_for(lambda: len(read_lines(graph['sim_stats'])) > n + 5, 30,
              what='bus writes after the recovery')
-    assert _read_lines(graph['sim_stats'])[-1]['torque_on'] == 21
+    assert read_lines(graph['sim_stats'])[-1]['torque_on'] == 21
 
 
 def test_nothing_out_of_limits_reached_the_bus(graph):
@@ -183,7 +182,7 @@ def test_nothing_out_of_limits_reached_the_bus(graph):
     from rotation_control.servo import units
     from rotation_control.servo.config import load_bus_config
     robot = RobotModel.load()
-    sim = _read_lines(graph['sim_stats'])
+    sim = read_lines(graph['sim_stats'])
     tau = np.array([s['tau'] for s in sim])            # robot.joint_names order
     assert np.all(np.isfinite(tau)) and tau.shape[1] == robot.na
     # one Goal Current count of quantisation: a torque clipped to the limit rounds to the

@@ -14,8 +14,8 @@ import time
 import numpy as np
 import pytest
 
-from test_graph_support import (Probe, Processes, diagnostics_values, launcher_pids, log_text,
-                                next_domain, stamp_of, wait_for)
+from support.graph import (Probe, Processes, diagnostics_values, launcher_pids, log_text,
+                           next_domain, stamp_of, wait_for)
 
 STARTUP = 90  # s: five Python processes importing pinocchio and MuJoCo on a busy 2-core machine
 TICK_NS = 16_666_667  # 1/60 s
@@ -318,7 +318,8 @@ def test_forward_roll_completes_through_the_graph(tmp_path, composed, sim, targe
     finally:
         probe.close()
         procs.stop_all()
-        assert launcher.returncode in (0, None) or launcher.returncode == 0
+    # SIGINT from stop_all: the launcher stops every process and exits 0 only if all exited cleanly
+    assert launcher.returncode == 0, launcher.log_path.read_text(errors='replace')[-3000:]
 
 
 def test_estimator_from_imu_and_legs_tracks_ground_truth(tmp_path):

@@ -9,10 +9,8 @@ import time
 import numpy as np
 import pytest
 
-from test_graph_support import (Probe, Processes, diagnostics_values, log_text, next_domain,
-                                stamp_of, wait_for)
-
-pytest.importorskip('casadi')
+from support.graph import (Probe, Processes, diagnostics_values, log_text, next_domain, stamp_of,
+                           wait_for)
 
 STARTUP = 60   # s: importing pinocchio and casadi, building and solving IPOPT, on a busy machine
 STAGES = ['takeoff', 'flight', 'landing', 'done']

@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from test_graph_support import (Probe, Processes, diagnostics_values, log_text, next_domain,
-                                stamp_of, wait_for)
+from support.graph import (Probe, Processes, diagnostics_values, log_text, next_domain, stamp_of,
+                           wait_for)
 
 TIMEOUT = 0.4  # s, the node's command_timeout
 

@@ -4,7 +4,7 @@ import time
 
 import pytest
 
-from test_graph_support import next_domain, wait_for
+from support.graph import next_domain, wait_for
 
 
 @pytest.fixture

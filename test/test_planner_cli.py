@@ -6,8 +6,6 @@ import pytest
 
 from rotation_control.cli import main
 
-pytest.importorskip('casadi')
-
 
 def test_plan_back_flip_writes_the_plan_and_reports_capacity(tmp_path, capsys):
     """The command writes y(t), controls and stage boundaries, and prints asks vs can-give."""

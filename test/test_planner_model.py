@@ -1,4 +1,5 @@
 """Eq. 9: the rate map W, B-splines, and the model's numpy and casadi evaluations agreeing."""
+import casadi as ca
 import numpy as np
 import pytest
 
@@ -85,7 +86,6 @@ def test_momentum_rates_are_newton_euler():
 
 def test_casadi_and_numpy_models_agree():
     """The same Eq. 9 code evaluated on casadi symbols gives the numpy numbers."""
-    ca = pytest.importorskip('casadi')
     from rotation_control.planner.backend import CasadiBackend
     rng = np.random.default_rng(2)
     y, f, r, e_dot, v_dot = _random_inputs(rng, 4)

@@ -10,8 +10,6 @@ from rotation_control.planner.end_effector import (flat_on_ground, landing_targe
 from rotation_control.planner.flight_spec import FlightSpec
 from rotation_control.planner.takeoff import plan_flight, replan_landing
 
-pytest.importorskip('casadi')
-
 
 @pytest.fixture(scope='module')
 def spec():

@@ -9,8 +9,6 @@ from rotation_control.planner.flight_spec import FlightSpec
 from rotation_control.planner.takeoff import plan_flight
 from rotation_control.planner.timeline import DONE, PlanTimeline
 
-pytest.importorskip('casadi')
-
 
 @pytest.fixture(scope='module')
 def planned():

@@ -12,8 +12,6 @@ from rotation_control.planner.flight_spec import FlightSpec
 from rotation_control.planner.gauss_newton import solve_gauss_newton
 from rotation_control.planner.takeoff import plan_flight
 
-pytest.importorskip('casadi')
-
 # Tolerances of the independent re-integration (DOP853, rtol 1e-11) against the knot states.
 REINTEGRATION = {'com': 1e-5, 'excursion': 1e-5, 'linear_momentum': 1e-4,
                  'angular_momentum': 1e-5, 'radii': 1e-7, 'rotation': 1e-7}

@@ -10,9 +10,9 @@ import sys
 
 import numpy as np
 
-from recording_client import free_port, receive_topic
-from recording_support import check_layout, read_all, stamp_ns
-from test_graph_support import Processes, log_text, next_domain, wait_for
+from support.foxglove_client import free_port, receive_topic
+from support.recording import check_layout, read_all, stamp_ns
+from support.graph import Processes, log_text, next_domain, wait_for
 
 STARTUP = 120   # s: the graph's processes importing pinocchio and MuJoCo on a busy machine
 TICK_NS = 16_666_667

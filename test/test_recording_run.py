@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 import yaml
 
-from recording_support import check_against_log, check_layout, read_all, stamp_ns
+from support.recording import check_against_log, check_layout, read_all, stamp_ns
 from rotation_control.runlog import load_run
 
 DURATION = 3.0   # s of the forward roll: push-off, hands down and the first rotation

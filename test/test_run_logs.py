@@ -16,7 +16,7 @@ import pytest
 
 from rotation_control.errors import ControlError, SimulationError
 from rotation_control.runlog import load_run
-from test_graph_support import ros_env, wait_for
+from support.graph import ros_env, wait_for
 
 STARTED = 'a signal (Ctrl-C) ends it'
 

@@ -20,14 +20,12 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from test_graph_support import (Probe, Processes, diagnostics_values, log_text, next_domain,
-                                wait_for)
+from support.graph import Probe, Processes, diagnostics_values, log_text, next_domain, wait_for
+from support.servo_bus import RATE, read_lines, servo_config, start_emulator
 
-RATE = 60.0        # Hz: the QP pipeline keeps up free-running on a loaded 2-core machine
 HOLD = 6.0         # s of simulated standing after the first controller command
 STARTUP = 60       # s: emulator and five Python processes importing pinocchio and MuJoCo
 FEET = {'l_foot', 'r_foot'}
-REPLY_TIMEOUT = 0.05   # s, the driver's reply timeout against the emulator
 ARM_TICKS = 60         # commands in time in a row before the first torque is written
 # A command stays valid 0.5 s here (a watchdog like the servos' own Bus Watchdog) instead of the
 # graph's 3 ticks: in about one run in three the composed control process goes 0.3-0.5 s without
@@ -117,32 +115,6 @@ def test_flat_foot_support_moves_to_the_foot_left_on_the_ground(robot):
 
 
 # -- the bring-up through the graph ---------------------------------------------------------------
-def _read_lines(path):
-    if not path.exists():
-        return []
-    lines = path.read_text().splitlines()
-    out = []
-    for line in lines:
-        try:
-            out.append(json.loads(line))
-        except json.JSONDecodeError:   # the line being written
-            pass
-    return out
-
-
-def _servo_config(tmp):
-    """config/servos.yaml with a reply timeout for an emulator sharing 2 loaded cores with the
-    graph (the servos' 4 ms is for a USB adapter; the physics tests of the driver use 50 ms)."""
-    import yaml
-
-    from rotation_control.config_files import load_yaml
-    config, _ = load_yaml('servos.yaml')
-    config['driver']['timeout'] = REPLY_TIMEOUT
-    path = tmp / 'servos.yaml'
-    path.write_text(yaml.safe_dump(config))
-    return path
-
-
 def _topics():
     """What the probe listens to: the 1 Hz diagnostics and /odom (kept light: the probe shares
     the two cores with the graph)."""
@@ -155,17 +127,6 @@ def _topics():
 
 
 
-def start_emulator(procs, link, sim_stats, servos, timeout, *extra):
-    """Start the servo emulator with MuJoCo physics on pty `link` at RATE (standing pose,
-    statistics to `sim_stats`, bus config `servos`, `extra` arguments) and wait until it serves."""
-    emulator = procs.start('emulator', [
-        sys.executable, '-m', 'rotation_control.cli', 'servo-emulator', '--link', str(link),
-        '--physics', 'mujoco', '--control-dt', repr(1.0 / RATE), '--pose', 'stand',
-        '--stats', str(sim_stats), '--config', str(servos), *extra])
-    wait_for(lambda: 'Ctrl-C to stop' in log_text(emulator), timeout,
-             what='the emulator to serve its pty')
-    return emulator
-
 @pytest.fixture(scope='module', params=['current', 'current_based_position'])
 def bringup(request, tmp_path_factory):
     """Run the whole bring-up once per operating mode of the servos: emulator, graph, HOLD s of
@@ -175,7 +136,7 @@ def bringup(request, tmp_path_factory):
     mode = request.param
     tmp = tmp_path_factory.mktemp(f'servo_bringup_{mode}')
     link, sim_stats, hw_stats = tmp / 'ttyDXL', tmp / 'emulator.jsonl', tmp / 'hardware.json'
-    servos = _servo_config(tmp)
+    servos = servo_config(tmp)
     domain = next_domain()
     procs = Processes(domain, tmp)
     probe = None
@@ -219,7 +180,7 @@ def bringup(request, tmp_path_factory):
             emulator.send_signal(signal.SIGUSR1)
             time.sleep(1.0)
             emulator_code = None
-        sim = _read_lines(sim_stats)
+        sim = read_lines(sim_stats)
         yield {'sim': sim, 'hardware': json.loads(hw_stats.read_text()),
                'probe': probe, 'diag': diag_before, 'odom': odom, 'launcher_code': launcher_code,
                'launcher_log': launcher_log, 'emulator_code': emulator_code, 'mode': mode,

@@ -2,7 +2,6 @@
 
 Every process a test starts runs with ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and a ROS_DOMAIN_ID
 of its own; Fast DDS shared-memory files left by processes that were killed are removed after.
-(No tests here; pytest collects the module and finds none.)
 """
 import itertools
 import os

@@ -1,0 +1,48 @@
+"""The servo bus of the bring-up and fault tests: the emulator on a pty, its bus config and
+statistics."""
+import json
+import sys
+
+from support.graph import log_text, wait_for
+
+RATE = 60.0        # Hz: the QP pipeline keeps up free-running on a loaded 2-core machine
+REPLY_TIMEOUT = 0.05   # s, the driver's reply timeout against the emulator
+
+
+def read_lines(path):
+    """The JSON lines of `path` so far (none before it exists; a line being written is skipped)."""
+    if not path.exists():
+        return []
+    lines = path.read_text().splitlines()
+    out = []
+    for line in lines:
+        try:
+            out.append(json.loads(line))
+        except json.JSONDecodeError:   # the line being written
+            pass
+    return out
+
+
+def servo_config(tmp):
+    """config/servos.yaml with a reply timeout for an emulator sharing 2 loaded cores with the
+    graph (the servos' 4 ms is for a USB adapter; the physics tests of the driver use 50 ms)."""
+    import yaml
+
+    from rotation_control.config_files import load_yaml
+    config, _ = load_yaml('servos.yaml')
+    config['driver']['timeout'] = REPLY_TIMEOUT
+    path = tmp / 'servos.yaml'
+    path.write_text(yaml.safe_dump(config))
+    return path
+
+
+def start_emulator(procs, link, sim_stats, servos, timeout, *extra):
+    """Start the servo emulator with MuJoCo physics on pty `link` at RATE (standing pose,
+    statistics to `sim_stats`, bus config `servos`, `extra` arguments) and wait until it serves."""
+    emulator = procs.start('emulator', [
+        sys.executable, '-m', 'rotation_control.cli', 'servo-emulator', '--link', str(link),
+        '--physics', 'mujoco', '--control-dt', repr(1.0 / RATE), '--pose', 'stand',
+        '--stats', str(sim_stats), '--config', str(servos), *extra])
+    wait_for(lambda: 'Ctrl-C to stop' in log_text(emulator), timeout,
+             what='the emulator to serve its pty')
+    return emulator
