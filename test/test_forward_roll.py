@@ -75,15 +75,13 @@ def test_every_cycle_advances_the_excursion_by_two_pi(roll):
 
 @pytest.mark.xfail(strict=True, reason=UNDER_ENVELOPE)
 def test_cycles_are_evenly_paced(roll):
-    """Not one of the issue's criteria, a check of our own: met in MuJoCo, not yet in the LCP
-    simulator (cycles of 2.90, 2.15 and 2.45 s: 16 % from their mean)."""
+    """Not one of the issue's criteria, a check of our own, in every simulator alike (before
+    the envelope, the LCP roll's cycles of 2.90, 2.15 and 2.45 s were 16 % from their mean)."""
     _, report = roll
     durations = np.array(report['cycle_durations_s'])
     assert len(durations) >= 2, report  # the count itself: test_rolls_at_least_three_full_cycles
     spread = np.abs(durations / durations.mean() - 1.0)
-    if report['sim'] == 'lcp' and spread.max() > PACE_TOLERANCE:
-        pytest.xfail(f'open: the LCP roll is paced unevenly, cycles {durations} s')
-    assert spread.max() <= PACE_TOLERANCE, (durations, spread)
+    assert spread.max() <= PACE_TOLERANCE, (report['sim'], durations, spread)
 
 
 def test_stays_in_the_sagittal_plane(roll):

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from rotation_control.behaviors import BEHAVIORS, make_behavior
+from rotation_control.behaviors import make_behavior
 from rotation_control.indices import centroidal_state
 from rotation_control.runner import Runner
 from rotation_control.sim import terrain as terrains
@@ -143,7 +143,6 @@ def test_drop_agrees_with_mujoco(robot, name):
     assert np.abs(com_lcp[-1] - com_mj[-1]).max() < end
 
 
-@pytest.mark.skipif('stand' not in BEHAVIORS, reason='no stand behavior')
 def test_stand_balances_in_both_backends(robot):
     """The QP stand behavior keeps the CM within 1 cm of MuJoCo's over 3 s, at standing height."""
     finals = []
