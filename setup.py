@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """ament_python package `rotation_control`; also installs with plain pip."""
 from glob import glob
 

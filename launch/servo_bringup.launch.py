@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """ros2 launch rotation_control servo_bringup.launch.py [port:=/dev/ttyUSB0] [baud:=4000000] ...
 
 The real robot on its Dynamixel bus, free-running at the control rate, with the control graph.

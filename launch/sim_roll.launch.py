@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """ros2 launch rotation_control sim_roll.launch.py [sim:=mujoco] [behavior:=forward_roll] ...
 
 The simulated humanoid and the control graph in lockstep. The graph (processes, parameters,

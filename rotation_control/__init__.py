@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """rotation_control: rotation-index whole-body control of rolling and flipping.
 
 The core (model, rotation indices, control, simulators, planner, servo protocol) never imports

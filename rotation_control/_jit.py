@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Numba's ``njit`` where numba is installed, else the plain Python function (slower)."""
 try:
     from numba import njit as _numba_njit

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Did a run of a behavior succeed? One check function per behavior, for sweeps and tests.
 
 ``judge(behavior, log, robot)`` returns ``{'passed': bool, 'checks': {name: {'passed', 'value',

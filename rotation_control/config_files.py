@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Reading YAML config files with errors that name the file and the problem."""
 import yaml
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Exceptions of rotation_control: one root, one small subclass per area.
 
 Every message names the cause and, where there is a choice, the valid choices, so the CLI can

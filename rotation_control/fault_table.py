@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The table of fault and bad-input cases: what each does and which test shows it.
 
 One source for ``rotation-control selftest --faults`` (which prints it), docs/reliability.md

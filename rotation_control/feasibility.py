@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Feasibility report: how close a run came to what its actuators can give (issue 16).
 
 Per joint, from the joint speeds and torques of a recording (a run log, or any tick series such

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Signals that end a run as an exception, so the run's ``finally`` writes its log.
 
 SIGTERM (a ``kill``, a job scheduler, a container stop) and SIGHUP (a closed terminal) end a

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Node graphs declared once in ``config/graphs/<name>.yaml``, and a launcher for them.
 
 The same file is read by ``launch/<name>.launch.py`` (ROS 2 ``launch``/``launch_ros``) and by

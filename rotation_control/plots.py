@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """PNG plots of run logs (matplotlib, Agg backend: no display needed)."""
 import matplotlib
 

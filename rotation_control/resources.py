@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Where the package's data (config/, urdf/, launch/) lives: source tree, pip prefix or ament index."""
 import os
 import sys

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Success figures of a rolling run log (the forward roll's acceptance criteria).
 
 Revolutions are counted from the integrated excursion about the roll axis (one per 2 pi). A roll

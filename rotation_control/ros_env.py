@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Process environment defaults: DDS stays on this machine unless the user opens it up.
 
 Every process our commands start runs with ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` and a

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Run logs: what a run did, tick by tick, in one .npz file.
 
 Fields (N ticks, K candidate contacts): ``t`` (N) [s]; ``q`` (N, nq) and ``v`` (N, nv) in pinocchio

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Run a behavior on a backend at the control rate, recording a run log and optional video.
 
 One tick: read the state; compute the rotation indices (Section III-A) and advance the excursion

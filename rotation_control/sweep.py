@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """N seeded, perturbed runs of a behavior in parallel on Dask, judged trial by trial.
 
 Each trial is the same core as ``rotation-control run BEHAVIOR --perturb SPEC_i`` (the `run`

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Input validation at the edge: every number, name and path a user gives, checked before work.
 
 The CLI (``rotation-control run``, ``demo``, ``servo-emulator``, ``launch``) and the graph

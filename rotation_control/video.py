@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Offscreen MP4 of a run: any backend's states rendered through a MuJoCo model of the robot.
 
 Rendering uses MuJoCo's offscreen renderer (``MUJOCO_GL=egl``; with no GPU, Mesa's software

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Shared fixtures: the real humanoid loaded once per module, environment defaults."""
 import os
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The Dynamixel torque-speed envelope (model/actuator.py) in MuJoCo, the LCP simulator and the
 servo emulator, on a one-joint test stand, against the model's own curve (issue 16).
 

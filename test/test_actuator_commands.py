@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Simulated servos take whole counts of Goal Current, as the real bus does, and a run reproduces.
 
 Each joint's torque command is rounded to one count of Goal Current (current_unit x stall torque /

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Every bad input of the fault table is refused before any work: exit 2, one paragraph.
 
 The cases are :data:`rotation_control.fault_table.CASES` (the table ``rotation-control selftest

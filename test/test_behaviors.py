@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Behaviors through the whole-body QP in MuJoCo: standing, pushes, the forward roll."""
 import numpy as np
 import pytest

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The `rotation-control` command: run logs, the demo's outputs, and bad input (exit 2, no traceback)."""
 import json
 import os

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The colcon path: ``colcon build`` of this package in a fresh workspace, then the installed
 entry points (``lib/rotation_control/*``) run from the install space with the data in
 ``share/rotation_control``, not from the source tree.

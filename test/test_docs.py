@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The documentation stays usable: README within its size, every relative link resolves, and the
 ROS interface reference names every parameter and graph argument the code declares."""
 import importlib

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Bus faults end to end: the servo_bringup graph on the emulator with MuJoCo, one fault at a time.
 
 One bring-up for the module (emulator with ``--physics mujoco`` and a ``--fault-file``, the real

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Forward roll acceptance (issue 3, item 2; issue 4 under --sim lcp): the real behavior, 10 s in
 MuJoCo and in our LCP simulator (and in MuJoCo with DAQP as the QP solver), judged by roll_report.
 

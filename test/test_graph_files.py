@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Graph files of config/graphs, the launcher's view of them and the .launch.py files."""
 import ast
 import py_compile

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """sim_roll through `rotation-control launch`, in launch_testing's shape: bring the graph up,
 wait for topics, assert on them, kill the controller, then check every exit code.
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """HC-1, the human-scale character: its generated model against its cited sources.
 
 Segment parameters: de Leva (1996) J Biomech 29(9):1223-1230, Table 4, male. Joint ranges: AAOS

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """HC-1 stands under the whole-body QP at 60 Hz, in MuJoCo and in the LCP simulator.
 
 Thresholds are fractions of HC-1's size (height, weight), the same ones RC-1's stand test uses

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The RC-1 humanoid URDF: structure, mass properties, limits from datasheets, contact coverage."""
 import mujoco
 import numpy as np

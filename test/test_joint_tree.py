@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The LCP simulator's compiled kinematics and contact Jacobians against pinocchio."""
 import numpy as np
 import pinocchio as pin

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control bench sim` runs both backends on a scene and reports comparable figures."""
 import argparse
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The humanoid in the LCP simulator: resting, momentum in flight, energy, and MuJoCo agreement."""
 import numpy as np
 import pytest

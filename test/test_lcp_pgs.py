@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Projected Gauss-Seidel (Eq. 8) against an exact enumeration solver on small LCPs."""
 import numpy as np
 import pinocchio as pin

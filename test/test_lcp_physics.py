@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """LCP simulator against analytic mechanics: free fall, dropped box, resting, Coulomb friction."""
 import numpy as np
 import pytest

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Every terrain scene builds and steps in both backends; MuJoCo gets the same items."""
 import numpy as np
 import pytest

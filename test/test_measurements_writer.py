@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """docs/measurements pages are written from a benchmark's own figures, with the command that
 reproduces them: a real (short) `bench bus` run, its page, and the page's command run again."""
 import json

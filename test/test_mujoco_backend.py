@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """MuJoCo backend: pinocchio conventions, zero-order hold at the control rate, contacts, warnings."""
 import mujoco
 import numpy as np

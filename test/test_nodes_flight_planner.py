@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """flight_planner alone: its targets against the core's plan, latching, stages, a bad config.
 
 Real node processes on real DDS (loopback, a domain of their own); the test subscribes, asks for

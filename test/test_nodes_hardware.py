@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """hardware_interface alone, with the test as its controller: lockstep, timeouts, bad commands.
 
 A real node process on real DDS (loopback, a domain of its own); the test plays the controller.

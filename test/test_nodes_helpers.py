@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The nodes' pure helpers, without rclpy.init: commands, stamp matching, conversions, the
 estimator, the shm cleaner."""
 import fcntl

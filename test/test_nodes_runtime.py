@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The spin loop of composed nodes: in-process hand-over where nothing outside listens, DDS
 otherwise. Nodes in this test process on real DDS (loopback, a domain of its own)."""
 import time

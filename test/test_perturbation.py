@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The perturbation spec (issue 17): parsing and one-paragraph refusals, seeds, and the same
 perturbation applied by both simulators (real MuJoCo and our LCP simulator), cross-checked
 against each other and against pinocchio."""

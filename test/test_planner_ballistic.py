@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Stage 2: the ballistic flight against MuJoCo and against an independent ODE solve.
 
 Against MuJoCo, twice: a rigid body (constant inertia) thrown with ya, tumbling in 3D; and a

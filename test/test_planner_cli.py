@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control plan back_flip` on the real humanoid, and the planner benchmark."""
 import argparse
 

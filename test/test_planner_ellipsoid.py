@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Equimomental ellipsoid <-> inertia (Lee and Goswami), and the rotation-vector helpers."""
 import numpy as np
 import pytest

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Eq. 9: the rate map W, B-splines, and the model's numpy and casadi evaluations agreeing."""
 import casadi as ca
 import numpy as np

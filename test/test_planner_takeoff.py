@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Fig. 3's landing re-plan, Eq. 11's end-effector path, and the planner config's errors."""
 import numpy as np
 import pytest

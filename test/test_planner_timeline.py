@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The plan sampled at any time (what the flight_planner node publishes), and the robot's
 Eq. 11 landing foot targets."""
 import numpy as np

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Eq. 10 solved for the back flip's contact stages: dynamics, friction, end states, two solvers.
 
 The plan uses config/flight_planner.yaml's back_flip with its fallback body (plain numbers, no

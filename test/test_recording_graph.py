@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The sim_roll graph with ``record:=`` and ``view:=true``: its recording read back by rosbags,
 and a Foxglove WebSocket client on the live view while the graph runs; ``run --view`` too.
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control run ... --mcap`: a recording ROS 2 tools read, equal to the run's log.
 
 Real runs in real processes (MuJoCo, the whole-body QP); read back by ``rosbags``, a reader

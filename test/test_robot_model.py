@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """RobotModel: generic over URDFs, and clear errors for bad URDFs and configs."""
 import numpy as np
 import pytest

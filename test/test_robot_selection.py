@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Choosing a robot by name or path, and the per-robot settings of a robot config."""
 import numpy as np
 import pytest

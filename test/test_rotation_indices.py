@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Rotation indices (Section III-A) against independent computations, conservation and FD checks."""
 import mujoco
 import numpy as np

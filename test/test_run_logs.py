@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Run logs survive: signals and exceptions leave a valid log that says how far the run got.
 
 Real ``rotation-control run`` processes are signalled (SIGTERM, SIGINT, SIGHUP; SIGINT also

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Servo bring-up: the real-hardware graph against the servo emulator backed by MuJoCo.
 
 `rotation-control servo-emulator --physics mujoco` serves the 21 servos on a pty (the humanoid

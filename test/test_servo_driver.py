@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The servo driver against the emulator: bring-up, ticks, command validation, every fault."""
 import dataclasses
 import json

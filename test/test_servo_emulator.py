@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The real dynamixel-sdk talking Protocol 2.0 to the emulator over a pseudo-terminal."""
 import statistics
 import time

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Seeded fuzzing of the Protocol 2.0 layer and the servo emulator.
 
 Thousands of packets per run, from a seeded generator: well-formed instruction packets of every

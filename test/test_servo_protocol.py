@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Protocol 2.0 framing against the ROBOTIS e-Manual's worked examples, byte for byte."""
 import pytest
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Unit conversions and model facts against the ROBOTIS datasheet figures (12.0 V)."""
 import math
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control sweep` (issue 17) on a real Dask LocalCluster of 2 worker processes: every
 run log, the summary and the PNG are written, each trial's seeds are the base seed plus its index,
 and a trial repeats exactly as a plain `run` with the spec recorded in its log."""

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Left/right joint symmetry (not in the paper): mirrored joint pairs, their signs, the objective's
 rows, and that weight 0 leaves it out."""
 import numpy as np

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The whole-body QP: constraint residuals on a recorded roll, a second solver, static stance, fallback."""
 from dataclasses import replace
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Behaviors: what the robot is asked to do; each turns the measured state into joint torques.
 
 A behavior has ``initial_state()`` -> (q, v), ``command(state, centroidal, excursion) -> tau``

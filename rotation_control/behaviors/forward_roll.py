@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`forward_roll`: continuous forward rolls, Sections V and VIII-A.
 
 As in the paper, the rotation is asked for once: a desired angular velocity about the lateral

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`hold`: released from a pose, the robot holds it with joint PD (no balance control)."""
 import numpy as np
 

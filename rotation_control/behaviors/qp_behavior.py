@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Base of the behaviors driven by the whole-body QP: targets in, torques out, logging."""
 import numpy as np
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control bench bus`: time per tick to read and write all servos at 1-4 Mbps.
 
 Two figures per baud rate: computed from the bytes on the wire (packet sizes and return delay,

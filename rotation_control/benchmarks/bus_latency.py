@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control bench bus_latency`: reply latency of the emulated bus, under a CPU hog.
 
 What the driver's reply timeout (``driver.timeout`` of the servo config) must cover: the time

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control bench graph`: the node graph's timing with real processes and real DDS.
 
 Three runs of sim_roll (MuJoCo, loopback DDS, a domain of its own), each measured by the

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Measurement pages: a benchmark's figures as docs/measurements/<bench>.md, written, not typed.
 
 ``rotation-control bench NAME ... --write-docs`` runs the benchmark and hands this module a

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control bench planner`: solve time per phase, penalty Gauss-Newton vs IPOPT.
 
 The phases are those of the back flip's take-off plan (Fig. 3): Stage 3 (landing, solved first)

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control bench sim`: steps/s of the LCP simulator and MuJoCo on the same scenes.
 
 Each scene runs the humanoid closed-loop at the control rate in both backends in the same

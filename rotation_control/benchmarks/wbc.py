@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control bench wbc`: time per control tick of the whole-body controller on a roll.
 
 A forward roll runs in MuJoCo. A tick is what the controller does per control period: the

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The `rotation-control` command: one process running the core for demos, runs and benchmarks.
 
 Each subcommand is a module of this package with a ``register(subparsers)`` function that adds its

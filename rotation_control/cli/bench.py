@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control bench NAME [--json] [--write-docs [DIR]] [--record PATH]`: benchmarks.
 
 A benchmark module of :mod:`rotation_control.benchmarks` defines ``NAME``, ``HELP``,

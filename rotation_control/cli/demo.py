@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control demo [--out DIR]`: the main job — a MuJoCo run with a video and a plot."""
 from pathlib import Path
 

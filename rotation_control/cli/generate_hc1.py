@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control generate-hc1 [--height M] [--mass KG] [--out PATH]`: write HC-1's URDF.
 
 HC-1, the human-scale character, is generated from a stature and a body mass by

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control launch GRAPH [name:=value ...]`: start a node graph of config/graphs/.
 
 The processes, parameters and remappings are those ``ros2 launch rotation_control

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control plan BEHAVIOR --out plan.npz`: plan a flight behavior for the humanoid.
 
 Reads the robot (mass, pose inertias, feet) and config/flight_planner.yaml, runs the three-stage

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control report LOG [--robot CONFIG] [--roll] [--json]`: the figures of a run.
 
 LOG is a run log (``.npz``, `rotation-control run --log`) or a recording (``.mcap``, `run --mcap`

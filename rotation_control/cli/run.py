@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control run BEHAVIOR --sim SIM --duration S --log PATH.npz [--seed N]`."""
 import json
 from pathlib import Path

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control selftest --faults`: the fault and bad-input cases, and the tests showing them.
 
 Prints the table of :mod:`rotation_control.fault_table` (the same as docs/reliability.md):

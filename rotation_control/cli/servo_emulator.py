@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control servo-emulator`: a Protocol 2.0 servo bus on a pseudo-terminal.
 
 Serves the servos of a servo config (IDs, models, the X-series control table) on a pty linked at

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The QP's torque bounds: the actuators' torque-speed envelope at the present joint speed.
 
 Section V's QP bounds tau by the effort limits; a servo gives less at speed (issue 16): its

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Contact points the controller may use: where candidate geometry touches the ground.
 
 A sphere contributes its lowest point, a box the corners within `margin` of the ground. Each point

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Ground contact supervisor, Section VI: which touching contacts the controller may use.
 
 Pass 1 solves the QP with every touching candidate except the head's; a geometry is kept when the

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Solving the whole-body QP: ProxSuite with a persistent, warm-started workspace per problem size.
 
 The number of contact points changes the QP's size; a ProxSuite workspace is allocated once per

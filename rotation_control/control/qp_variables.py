@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Layout of the QP's decision vector of Section V: x = (tau, gamma, a, lambda).
 
 tau: joint torques (na = nv - 6); gamma: the scalar pose blend of Eq. 7; a: generalized

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Keyframed reference motions and the blend-pose selection of Sections V-C and VIII-A.
 
 A motion is a list of keyframes (time [s], joint angles by name [rad], and optionally the

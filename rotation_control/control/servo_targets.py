@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Position targets with gains for servos that close their own loop: torque-consistent targets.
 
 Not in the paper, whose actuators are torque sources. A servo in current-based position mode

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """What the behaviors ask of the whole-body controller each tick."""
 from dataclasses import dataclass, field
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The whole-body QP without its torques: Eq. 2's joint rows substituted, Section V.
 
 The dynamics (Eq. 2) have one row per joint that holds the joint's torque alone,

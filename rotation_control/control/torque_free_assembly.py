@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The torque-free whole-body QP assembled in one compiled call: the controller's fast path.
 
 :func:`~rotation_control.control.torque_elimination.build_torque_free_problem` assembles the QP

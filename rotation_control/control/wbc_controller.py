@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The whole-body controller: Section V's QP, run twice per tick by the Section VI supervisor.
 
 One tick: dynamics terms once (pinocchio: M with armature, nonlinear effects, Jacobians, centroidal

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The whole-body QP of Section V, built apart from its solution so tests can inspect it.
 
     min_x  sum_k 1/2 ||A_k x - b_k||^2_{W_k}               (objectives, incl. 1/2 ||v_{t+h}||^2_Wv)

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Floating-base state estimation: from the IMU and leg kinematics, or from the joints alone with
 a flat support foot (core, no ROS)."""
 from rotation_control.estimation.flat_foot_estimator import FlatFootEstimator

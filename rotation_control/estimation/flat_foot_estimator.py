@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Floating-base estimate from joint encoders alone: the support foot is flat on the ground.
 
 For a robot without an IMU (the servo bus has none). Assumptions, all of them needed:

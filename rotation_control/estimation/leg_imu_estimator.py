@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Floating-base estimate from the IMU and leg kinematics.
 
 Orientation and angular velocity come from the IMU. On the ground (the accelerometer reads more

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Push recovery: the largest horizontal impulse to the torso the standing controller survives.
 
 A trial: stand for `settle` s, apply a horizontal impulse [N s] at the torso's CM (the robot

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Centroidal quantities and the rotation indices AM and AV (Section III-A).
 
 All vectors are in the world frame (REP-103); H is about the centre of mass (CM).

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Whole-body angular excursion phi (Eq. 1) and the distance D of Eq. 4.
 
 Eq. 1 integrates the whole-body angular velocity: phi(t) = integral_0^t omega dt + phi_0. We keep it

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Actuator models: what torque a joint's actuator can give at a joint speed (the envelope).
 
 Two models, chosen per joint by the robot config's ``actuators:`` section (see

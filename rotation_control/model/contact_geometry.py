@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Candidate contact geometry: the URDF's collision primitives the controller may push with."""
 from dataclasses import dataclass
 

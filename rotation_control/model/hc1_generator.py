@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """HC-1, the human-scale character: its URDF generated from a stature and a body mass.
 
 The body data are in config/hc1_body.yaml, each section with its source:

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Forward kinematics of a pinocchio tree as flat arrays, compiled (joint placements in the world).
 
 Reading ``data.oMi`` element by element costs microseconds per joint from Python, more than the

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Every URDF link's pose from its parent link, for ``/tf`` (what robot_state_publisher does).
 
 For each joint of the URDF (revolute, prismatic, fixed, ...), the transform parent link -> child

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """RobotModel: any humanoid URDF with a free-floating base, loaded into pinocchio with its config.
 
 Conventions (pinocchio's, used everywhere in this package):

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """ROS 2 nodes: thin rclpy adapters over the core (message conversion, timers, parameters).
 
 Every node module has a ``main(args=None)``; :data:`EXECUTABLES` maps the executable names of

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`behavior_manager`: which behavior and phase are active, and its fixed targets.
 
 Publishes, latched (transient local): ``/behavior/phase`` (std_msgs/String, JSON

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """One tick of a behavior split the way the graph splits it (no rclpy).
 
 The contact supervisor node asks :meth:`BehaviorStep.active_contacts` (Section VI's first pass);

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Joint commands on ``/joint_commands`` (sensor_msgs/JointState): validation and the safe command.
 
 A command names every joint once (any order) and gives ``effort``: joint torques [N m], one per

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation_control_nodes NODE...`: several of the graph's nodes in one process.
 
 Composition as in ros2/examples' ``composed.py``: the nodes are the same classes, spun together

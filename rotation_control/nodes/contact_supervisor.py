@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`contact_supervisor`: the active contact set of each tick on ``/active_contacts``.
 
 Section VI's first pass (see :class:`rotation_control.nodes.behavior_steps.BehaviorStep`), from

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Messages to and from core types; no node machinery here.
 
 Frames (REP-105): ``odom`` is the world frame of the core (REP-103, z up), ``base_link`` the

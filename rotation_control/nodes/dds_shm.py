@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Fast DDS shared-memory files in /dev/shm: find the ones no living process holds, remove them.
 
 A Fast DDS participant keeps segments (``fastdds_<id>``) and ports (``fastdds_port<N>``), each with

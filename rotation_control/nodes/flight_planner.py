@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`flight_planner`: the flight plan of Section VII (Fig. 3) as targets along its timeline.
 
 A thin adapter over :mod:`rotation_control.planner`: the entry ``behavior`` of

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`hardware_interface`: the robot (a simulator or the servo bus) as a lifecycle node.
 
 configure: load the robot and the backend (open the port); activate: start ticking; deactivate:

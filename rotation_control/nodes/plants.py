@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """What the hardware node drives: a simulator stepped in time, or the servo bus. No rclpy here.
 
 Both give one :class:`Reading` per tick in the robot's joint order; the simulated one adds

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """QoS profiles of the graph's topics, named by role.
 
 * ``STATE``: per-tick state and commands, reliable, keep last 10. Lockstep depends on every tick's

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`recorder`: the graph's topics into an MCAP file (``record:=PATH.mcap``) and/or a live
 Foxglove view (``view:=true``), as ``ros2 bag record`` and a Foxglove bridge would.
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Running nodes: the ``main()`` shared by every node, diagnostics helpers."""
 import sys
 import threading

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`state_estimator`: the floating-base state and the rotation indices, each tick.
 
 Inputs of one tick (matched by stamp): ``/joint_states`` and ``/imu/data`` (estimated, see

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`wbc_controller`: joint commands for each tick on ``/joint_commands``.
 
 Waits for ``/joint_states``, ``/odom``, the excursion and ``/active_contacts`` of one tick, runs

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Flight planner (Section VII, Appendices B-C): centroidal model, trajectory optimization.
 
 Pure core: no ROS. Inputs are plain numbers (mass [kg], inertia [kg m^2], contact points [m]);

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Elementwise math on numpy arrays or casadi SX matrices, so one model serves both solvers.
 
 The planner's model (Eq. 9) is written on *rows*: a 3-vector over K time points is three arrays of

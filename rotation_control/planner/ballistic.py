@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Stage 2 of Fig. 3: the ballistic flight, computed directly rather than optimized (Section VII).
 
 In flight no contact force acts: c follows gravity, L_dot = m g, H (about the CM, world frame) is

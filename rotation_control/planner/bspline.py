@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Uniform cubic B-splines: the control parameterization of Appendix B (Cf, Ce, Cv) and Eq. 11.
 
 A spline with p >= 4 control points over [0, T] has p - 3 segments of length T / (p - 3). On a

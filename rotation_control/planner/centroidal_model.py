@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The abstract centroidal model with inertia shaping, Eq. 9 (Appendix B).
 
 State y = (c, phi, L, H, e, v), shape (18,): CM [m], excursion (rotation vector) [rad], linear

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Equimomental ellipsoid <-> inertia tensor (Lee and Goswami [36]; the e, v of Appendix B).
 
 A solid ellipsoid of mass m and semi-axes (a1, a2, a3) has principal moments

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End-effector trajectory optimization, Eq. 11 (Appendix C): apex to a flat, resting landing.
 
 The path z(t) = (p, phi) of a foot (or hand) that will support the landing, position [m] and

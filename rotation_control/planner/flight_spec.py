@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A behavior's flight-planner settings (config/flight_planner.yaml) and the body they apply to."""
 from dataclasses import dataclass
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The paper's solver for Eq. 10 (Appendix B): penalty method, Gauss-Newton, forward differences.
 
 The constrained problem becomes a series of unconstrained least-squares problems

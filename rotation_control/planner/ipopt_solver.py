@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The fast solver for Eq. 10: exact derivatives with casadi, interior point with IPOPT.
 
 The same model code as the Gauss-Newton solver (:mod:`~rotation_control.planner.backend`) is

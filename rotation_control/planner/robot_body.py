@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The robot as the flight planner sees it: the one planner module that reads a RobotModel.
 
 Shared by ``rotation-control plan`` and the ``flight_planner`` node (no rclpy here). The rest of

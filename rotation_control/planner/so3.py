@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Rotation vectors: rotating vectors, exp/log, and the rate map W of Eq. 9.
 
 Rotation vectors are used for the excursion phi and the ellipsoid orientation v because they need

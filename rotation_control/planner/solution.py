@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A solved phase: the decision vector, its readouts, and how well it meets Eq. 10."""
 from dataclasses import dataclass, field
 

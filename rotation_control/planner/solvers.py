@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The solvers for Eq. 10 by name, for configs and command lines."""
 from rotation_control.errors import unknown_choice
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Take-off control of Fig. 3: plan landing, then the ballistic flight backwards, then take-off.
 
 Given the current state y0 (on the ground) and the desired end state y1 (after landing):

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A flight plan sampled at any time: the targets the ``flight_planner`` node publishes.
 
 :meth:`~.takeoff.FlightPlan.timeline` holds the plan at its knots (take-off and landing: the

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The segment trajectory optimization of Eq. 10, built apart from any solver.
 
 Decision vector x = (y_0 .. y_m, Uf, Ue, Uv): the states at the m + 1 knots t_j = j h (h = T/m),

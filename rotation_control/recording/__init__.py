@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Recording and viewing runs as ROS 2 tools do: MCAP files in rosbag2's layout, a live
 Foxglove view, and the topics (``/robot_description``, ``/tf``, indices, contacts) both carry.
 

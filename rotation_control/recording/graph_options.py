@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """``record:=PATH.mcap`` and ``view:=true`` on every graph: the arguments and the recorder
 process that :class:`rotation_control.launch_graph.Graph` adds to each graph file's own.
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The Foxglove layout of ``config/foxglove/rotation_control.json``, built with foxglove-sdk's
 ``foxglove.layouts`` (so it is a layout Foxglove's own schema accepts).
 

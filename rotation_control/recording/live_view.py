@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A live view over the Foxglove WebSocket protocol (``foxglove-sdk``), on localhost by default.
 
 Foxglove (the app, or its web version pointed at ``ws://127.0.0.1:8765``) connects, sees one

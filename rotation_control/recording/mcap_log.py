@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A run log (the arrays of :mod:`rotation_control.runlog`) rebuilt from an MCAP recording, so
 what reads ``.npz`` logs (``rotation-control report``, the roll's figures) reads recordings too.
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """An MCAP file in the layout ``ros2 bag record -s mcap`` writes, flushed as it goes.
 
 Layout (the MCAP ``ros2`` profile, as rosbag2's MCAP storage writes it): header profile

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Complete ROS 2 message definitions (``ros2msg``), as rosbag2 stores them in an MCAP schema.
 
 A schema's text is the type's own ``.msg`` file followed by every type it uses, recursively,

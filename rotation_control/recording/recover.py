@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Read back a recording whose writer was killed: every message of its complete chunks.
 
 A killed run's MCAP file ends inside a chunk and has no summary or footer, so readers that

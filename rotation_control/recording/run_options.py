@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control run` options for recording (``--mcap``) and viewing (``--view``) a run.
 
 Kept out of ``cli/run.py`` (which only adds the options and attaches the hook), so the

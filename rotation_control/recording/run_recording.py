@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The hook that records an in-process run (`rotation-control run --mcap/--view`).
 
 After each tick the :class:`rotation_control.runner.Runner` has appended to its run log, the

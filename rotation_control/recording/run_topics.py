@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The ROS 2 messages of an in-process run, tick by tick, as the node graph names them.
 
 `rotation-control run --mcap/--view` turns each tick of the run log into the messages a ROS 2

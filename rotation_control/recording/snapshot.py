@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A still of a recording as the layout shows it: the robot (MuJoCo, offscreen) with its
 contact-force arrows beside the excursion against its target and the contact timeline, all
 read back from the ``.mcap`` (:func:`load_mcap_run`), not from the run.

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Transfers on a Dynamixel bus through dynamixel-sdk, with failures raised as our exceptions.
 
 The SDK reports failures as result codes (and lets pyserial exceptions through when the port

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Joint commands for the servo bus, their validation, and their encoding as Goal values.
 
 A :class:`Command` holds joint torques `tau` [N·m], shape (n,), and, for joints in current-based

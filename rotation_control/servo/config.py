@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The servo bus configuration (``config/servos.yaml``): port, baud rate and one entry per joint.
 
 Joints are keyed by name; each has `id`, `model` (a key of dynamixel_models.yaml),

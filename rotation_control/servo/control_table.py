@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The X-series (XM430/XM540, Protocol 2.0) control table as data, and the servo models.
 
 Addresses, sizes, access and units are the ROBOTIS e-Manual's control tables of XM430-W350 and

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The servo-bus driver: bring-up as a lifecycle, one read and one write per control tick, and
 fault handling that keeps running.
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """One emulated X-series servo: its control table memory and the rules for reading and writing it.
 
 The rules are the e-Manual's: read-only items refuse writes (Access Error), EEPROM items refuse

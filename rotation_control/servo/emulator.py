@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """An emulated Protocol 2.0 bus: servos answering instruction packets, with fault injection.
 
 :class:`ServoBus` is pure: ``handle(packet)`` returns the replies (each a servo ID and its wire

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The emulator in a child process, driven through a pipe: what tests and benchmarks use.
 
 A separate process keeps the emulator's timing free of the caller's GIL (the SDK polls the port in

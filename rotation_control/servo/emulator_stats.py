@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A record of what the emulated servos did to the simulated robot: one JSON line per step.
 
 :class:`RecordingPhysics` wraps a physics with ``snapshot()`` (a

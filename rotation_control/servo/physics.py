@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Physics behind the emulated servos: an object with ``apply(joint_torques)`` and ``read()``.
 
 ``apply`` takes {joint name: torque [N·m]} and advances one control period; ``read`` returns

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Dynamixel Protocol 2.0 framing: CRC-16, byte stuffing, instruction and status packets.
 
 A packet on the wire is ``FF FF FD 00 | ID | LEN_L LEN_H | INST | [ERR] PARAMS | CRC_L CRC_H``,

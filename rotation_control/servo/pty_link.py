@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Serve a :class:`~rotation_control.servo.emulator.ServoBus` on a pseudo-terminal.
 
 The slave side's path is symlinked at `link` so a driver opens it like ``/dev/ttyUSB0``; pyserial

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Unit conversions between the servo's counts and SI joint quantities.
 
 Joint angle q [rad] = direction * (ticks - 2048) * 2π/4096 + offset; joint velocity [rad/s] =

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Bytes on the wire and time per control tick of a Dynamixel bus, from the packet formats.
 
 A byte takes 10 bit times (start, 8 data, stop). Packet sizes (header 4, ID 1, length 2,

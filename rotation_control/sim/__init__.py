@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Simulation backends behind one interface (:class:`rotation_control.sim.backend.SimBackend`)."""
 from rotation_control.errors import unknown_choice
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The interface every simulated or real robot backend implements.
 
 A backend is stepped at the control rate: ``step(tau)`` applies joint torques, held constant

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """MuJoCo backend: the reference simulator, stepped at the control rate with a zero-order hold.
 
 State conversion to pinocchio conventions (tested against pinocchio in test_mujoco_backend.py):

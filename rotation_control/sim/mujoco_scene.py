@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Build the MuJoCo model of a robot from its URDF with MjSpec: free base, ground, torque motors.
 
 The URDF is the same file pinocchio loads. MuJoCo's URDF importer fixes the root link to the

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A perturbation of the simulated plant, drawn from a spec and applied the same way in every
 simulator (MuJoCo and our LCP simulator); docs/perturbations.md for users.
 

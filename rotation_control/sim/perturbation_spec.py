@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The perturbation spec: what `run --perturb`, `sweep --perturb` and the graph's `perturb:=` take.
 
 A spec is a YAML mapping (a file, or inline YAML text); every key is optional (docs/perturbations.md):

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Terrain the robot meets, described once for every simulation backend.
 
 A :class:`Terrain` is a tuple of solid items in the world frame (REP-103, z up, lengths in [m]):

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A minimal Foxglove WebSocket client for the live-view tests (no tests here).
 
 Speaks the protocol as Foxglove does (ws-protocol: JSON ``serverInfo`` and ``advertise``, a

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Checks of MCAP recordings shared by the recording tests (no tests here).
 
 A recording is read twice, by two libraries that share no code with our writer: ``rosbags``

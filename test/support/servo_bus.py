@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The servo bus of the bring-up and fault tests: the emulator on a pty, its bus config and
 statistics."""
 import json

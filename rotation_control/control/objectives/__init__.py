@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """QP objectives of Section V: each is a small class returning terms (name, A, b, w).
 
 A term stands for 1/2 ||A x[cols] - b||^2_W with W = diag(w) (or w I for a scalar w): A holds only

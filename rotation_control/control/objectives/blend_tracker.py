@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Automatic blend tracking, Section V-C, Eq. 7.
 
 E_B = 1/2 ||gamma tau_a + (1 - gamma) tau_b - tau||^2, with tau_a, tau_b from Eq. 6 for reference

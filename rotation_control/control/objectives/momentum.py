@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Momentum tracking objectives, Section V-A, Eqs. 3 and 4.
 
 E_L = 1/2 ||L_dot_d - L_dot||^2 with L_dot_d = m (Ks_L (c_hat - c) + Kd_L (c_hat_dot - c_dot))  (Eq. 3)

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Torque-level pose tracker, Section V-B, Eqs. 5 and 6.
 
 E_P = 1/2 ||tau_d - tau||^2 with tau_d = I (Ks D(theta_hat, theta) + Kd (theta_hat_dot - theta_dot)).

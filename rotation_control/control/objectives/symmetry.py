@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Left/right symmetry of mirrored joint pairs: not in the paper.
 
 The paper's objectives (Eqs. 3-7) contain nothing that keeps the two sides of the body alike: a

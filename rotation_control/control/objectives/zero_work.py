@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Zero-work contact condition as a heavily weighted objective (Section V).
 
 The post-half-step velocity of each contact point, v_{t+h} = J (v + h a) (after velocity

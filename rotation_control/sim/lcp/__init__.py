@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Our semi-implicit LCP simulator (Section IV, Appendix A): the second simulation backend.
 
 One control period h (60 Hz, no substeps) per step:

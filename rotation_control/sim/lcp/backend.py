@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """LcpBackend: the paper's semi-implicit LCP simulator (Section IV, Appendix A, Eq. 8).
 
 One call to :meth:`LcpBackend.step` is one control period h (1/60 s by default), no substeps:

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Single free bodies as robot models, for checks against analytic solutions and benchmarks.
 
 :func:`box_robot` writes a one-link URDF (a solid box on a free flyer, no joints) and loads it

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Collision detection of the robot's spheres and boxes against the terrain (Section IV).
 
 Every robot primitive becomes contact *points with a radius*: a sphere is its centre with its

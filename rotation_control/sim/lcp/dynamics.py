@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Semi-implicit Euler of the reduced-coordinate dynamics with implicit joint damping.
 
 With mass matrix M(q) (CRBA, armature included), bias forces b(q, v) = C(q, v) v + g(q) (RNEA at

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Exact solutions of a small box LCP (Eq. 8) by enumerating which bound each row sits on.
 
 Each row is at its lower bound (w_i >= 0), free (w_i = 0) or at its upper bound (w_i <= 0); a

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The compiled part of one step: everything between pinocchio's dynamics and the integration.
 
 Calling a compiled function from Python costs microseconds per array argument, so the pieces

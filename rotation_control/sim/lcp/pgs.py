@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Erleben's projected Gauss-Seidel on the box LCP of Eq. 8.
 
 With impulses lambda (m,), the post-step constraint velocities are affine in lambda:

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Constraint rows of Eq. 8: Jacobian J, bias, bounds (lambda_lo, lambda_hi) per row.
 
 Unknowns are impulses lambda [N s] over one step h. Each row i has a post-step constraint
