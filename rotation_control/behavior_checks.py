@@ -1,6 +1,8 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""Did a run of a behavior succeed? One check function per behavior, for sweeps and tests.
+"""Did a run of a behavior succeed?
+
+One check function per behavior, for sweeps and tests.
 
 ``judge(behavior, log, robot)`` returns ``{'passed': bool, 'checks': {name: {'passed', 'value',
 'limit'}}}``: the run passed when every named check did. The forward roll is judged by
@@ -15,9 +17,11 @@ from rotation_control.errors import unknown_choice
 
 
 def upright_checks(log, robot, min_height_ratio=0.7, joint_tolerance=0.01):
-    """Checks of a behavior that should stay up: the CM ends at least `min_height_ratio` of its
-    starting height, no joint past its limit (beyond `joint_tolerance` [rad]), efforts within
-    limits and, for QP behaviors, no failed QP."""
+    """Checks of a behavior that should stay up.
+
+    The CM ends at least `min_height_ratio` of its starting height, no joint past its limit (beyond
+    `joint_tolerance` [rad]), efforts within limits and, for QP behaviors, no failed QP.
+    """
     com = np.asarray(log['com'])
     ratio = float(com[-1, 2] / com[0, 2]) if com[0, 2] > 0 else 0.0
     q = np.asarray(log['q'])[:, 7:]

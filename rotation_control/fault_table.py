@@ -21,7 +21,8 @@ class Case:
     """One row: `case` (what happens), `expected` (what the stack does), `test` (node id).
 
     `argv`: for a bad-input case, the ``rotation-control`` arguments; `says`: text the one
-    paragraph must contain."""
+    paragraph must contain.
+    """
 
     case: str
     expected: str

@@ -49,8 +49,10 @@ _DEFER = {'depth': 0, 'pending': None}
 
 @contextlib.contextmanager
 def deferred():
-    """Within the block a signal caught by :func:`interruptible` raises only after it (for
-    writing a log: a half-written file is worse than a slightly later exit)."""
+    """Within the block a signal caught by :func:`interruptible` raises only after it.
+
+    For writing a log: a half-written file is worse than a slightly later exit.
+    """
     _DEFER['depth'] += 1
     try:
         yield
@@ -66,7 +68,8 @@ def interruptible():
     """Within the block, SIGINT, SIGTERM and SIGHUP raise :class:`Interrupted` once.
 
     The handlers are set even where the parent left a signal ignored, and restored after. Only
-    the main thread can set handlers; elsewhere the block runs unchanged."""
+    the main thread can set handlers; elsewhere the block runs unchanged.
+    """
     if threading.current_thread() is not threading.main_thread():
         yield
         return

@@ -171,8 +171,11 @@ class Graph:
 
 
 def _argument_check(target, path):
-    """The function ``module:function`` an argument's ``check`` names: called with the value and
-    every argument's value, it raises ConfigError for a bad value before anything starts."""
+    """The function ``module:function`` an argument's ``check`` names.
+
+    Called with the value and every argument's value, it raises ConfigError for a bad value before
+    anything starts.
+    """
     import importlib
     module_name, _, function = str(target).partition(':')
     try:
@@ -398,8 +401,9 @@ class Launcher:
 
 # -- ROS 2 launch -----------------------------------------------------------------------------
 def launch_description(graph_name):
-    """A ``launch.LaunchDescription`` of graph `graph_name` for ``ros2 launch`` (needs ROS 2's
-    ``launch`` and ``launch_ros``, imported here only).
+    """A ``launch.LaunchDescription`` of graph `graph_name` for ``ros2 launch``.
+
+    Needs ROS 2's ``launch`` and ``launch_ros``, imported here only.
 
     Every graph argument becomes a ``DeclareLaunchArgument``; an ``OpaqueFunction`` resolves the
     graph with their values (the same :meth:`Graph.resolve` the launcher uses) and returns one

@@ -58,8 +58,10 @@ def urdf_path(name):
 
 
 def robot_names():
-    """Names of the robot configs under config/ (the YAML files with a top-level ``urdf`` key):
-    ``humanoid`` (RC-1), ``hc1`` (HC-1), ..."""
+    """Names of the robot configs under config/ (the YAML files with a top-level ``urdf`` key).
+
+    ``humanoid`` (RC-1), ``hc1`` (HC-1), ...
+    """
     import yaml
     names = []
     for path in sorted((share_dir() / 'config').glob('*.yaml')):
@@ -73,8 +75,11 @@ def robot_names():
 
 
 def robot_config_path(name):
-    """The robot config for `name`: a robot name (``humanoid``, ``hc1``; see :func:`robot_names`),
-    a file name under config/ (``humanoid.yaml``) or a path to a robot config YAML."""
+    """The robot config for `name`.
+
+    A robot name (``humanoid``, ``hc1``; see :func:`robot_names`), a file name under config/
+    (``humanoid.yaml``) or a path to a robot config YAML.
+    """
     path = Path(str(name))
     if path.is_file():
         return path

@@ -62,9 +62,12 @@ class Runner:
         return state
 
     def run(self, duration, log_path=None):
-        """Reset, then tick for `duration` [s]; the log is saved even if a tick raises or a
-        signal interrupts (see :mod:`rotation_control.interrupts`), with ``meta`` saying how
-        far it got: ``ticks``, ``sim_time`` [s], ``wall_time`` [s] and ``end_reason``."""
+        """Reset, then tick for `duration` [s].
+
+        The log is saved even if a tick raises or a signal interrupts (see
+        :mod:`rotation_control.interrupts`), with ``meta`` saying how far it got: ``ticks``,
+        ``sim_time`` [s], ``wall_time`` [s] and ``end_reason``.
+        """
         from rotation_control.interrupts import deferred, end_reason
         n = int(round(duration / self.backend.control_dt))
         t0 = time.perf_counter()

@@ -94,8 +94,10 @@ def check_arguments(behavior, sim, trials, workers, spec, robot, base_seed):
 
 def run_sweep(behavior, trials, spec, sim, out, workers=None, scheduler=None, duration=20.0,
               robot='humanoid.yaml', control_rate=60.0, base_seed=0, progress=True, command=None):
-    """Run the sweep; write ``out/trials/trial_NNN.npz``, ``out/summary.json`` and
-    ``out/summary.png``; return the summary (dict).
+    """Run the sweep.
+
+    Write ``out/trials/trial_NNN.npz``, ``out/summary.json`` and ``out/summary.png``; return the
+    summary (dict).
 
     Args:
         behavior: behavior name; sim: mujoco | lcp.
@@ -219,4 +221,3 @@ def plot_sweep(summary, path):
     fig.tight_layout()
     fig.savefig(path, dpi=80)
     plt.close(fig)
-

@@ -40,6 +40,7 @@ def number(value, name, *, integer=False, minimum=None, maximum=None, above=None
         minimum, maximum: inclusive bounds; above: exclusive lower bound.
         unit: unit text for the message, e.g. ``s`` or ``Hz``.
         hint: why the range is what it is, appended to the message.
+
     Raises:
         BadInput: naming `name`, the value and the valid range.
     """
@@ -100,9 +101,11 @@ def boolean(value, name):
 
 
 def writable_file(path, name):
-    """Path `path` can be written: its folder exists or can be made, and a file can be created
-    in it (tried, then removed). Returns the Path. Called before a run so a run is not lost
-    for want of a place to save it."""
+    """Path `path` can be written.
+
+    Its folder exists or can be made, and a file can be created in it (tried, then removed).
+    Returns the Path. Called before a run so a run is not lost for want of a place to save it.
+    """
     path = Path(path)
     if path.is_dir():
         raise BadInput(f'{name}: {path} is a directory; give a file path')
@@ -151,7 +154,8 @@ ROBOT_REQUIRED = {
 def check_robot_config(config, where):
     """Check the fields of a parsed robot config (types, finite ranges) before it is built.
 
-    Raises BadInput naming the file, the key and what it must be."""
+    Raises BadInput naming the file, the key and what it must be.
+    """
     if not isinstance(config, dict):
         raise BadInput(f'{where}: a robot config is a mapping of keys, got '
                        f'{type(config).__name__}')
@@ -186,9 +190,12 @@ def check_robot_config(config, where):
 
 
 def robot_config(name, label='--robot'):
-    """Load and check the robot config `name`: a robot name (humanoid, hc1), a file under config/
-    or a path (:func:`rotation_control.resources.robot_config_path`); no URDF parsing yet.
-    Returns (mapping, path)."""
+    """Load and check the robot config `name`.
+
+    A robot name (humanoid, hc1), a file under config/ or a path
+    (:func:`rotation_control.resources.robot_config_path`); no URDF parsing yet. Returns (mapping,
+    path).
+    """
     from rotation_control.config_files import load_yaml
     from rotation_control.errors import ConfigError
     from rotation_control.resources import robot_config_path
@@ -205,7 +212,8 @@ def check_run_arguments(args, outputs=()):
     """Check the arguments of ``rotation-control run``/``demo`` in place (typed values).
 
     `outputs`: (flag, path or None) pairs of files the run writes; each must be writable.
-    Raises BadInput for the first bad one."""
+    Raises BadInput for the first bad one.
+    """
     from rotation_control.behaviors import BEHAVIORS
     from rotation_control.sim import BACKENDS
     args.sim = choice(args.sim, '--sim', list(BACKENDS), 'simulator')
@@ -230,8 +238,10 @@ KINDS = ('number', 'integer', 'boolean', 'text', 'config', 'robot_config', 'path
 
 
 def launch_argument(name, value, spec, where):
-    """Check launch argument `name` = `value` (YAML-typed) against its declaration `spec` in
-    graph file `where`; return the value in its type.
+    """Check launch argument `name` = `value`.
+
+    (YAML-typed) against its declaration `spec` in graph file `where`; return the value in its
+    type.
 
     A declaration is ``{default, description}`` and optionally ``choices: [...]``, ``min``,
     ``max``, ``above`` (exclusive minimum), ``check`` (a `module:function` the graph calls after

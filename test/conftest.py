@@ -10,8 +10,10 @@ os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 
 def pytest_sessionstart(session):
-    """Compile (first run on a machine, about 20 s) or load the controller's numba kernels once,
-    before tests start processes that would otherwise each compile them at the same time."""
+    """Compile (first run on a machine, about 20 s) or load the controller's numba kernels once.
+
+    Before tests start processes that would otherwise each compile them at the same time.
+    """
     from rotation_control.control.wbc_controller import WholeBodyController
     from rotation_control.model import RobotModel
     WholeBodyController(RobotModel.load())
@@ -40,7 +42,7 @@ TINY_URDF = """<?xml version="1.0"?>
     <origin xyz="0 0 -0.2"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="5" velocity="3"/>
   </joint>
 </robot>
-"""
+"""  # noqa: E501 (URDF text)
 
 
 @pytest.fixture

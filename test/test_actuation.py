@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The Dynamixel torque-speed envelope (model/actuator.py) in MuJoCo, the LCP simulator and the
-servo emulator, on a one-joint test stand, against the model's own curve (issue 16).
+"""The Dynamixel torque-speed envelope (model/actuator.py) in MuJoCo.
+
+The LCP simulator and the servo emulator, on a one-joint test stand, against the model's own curve
+(issue 16).
 
 The stand: a heavy base (its yaw inertia 500 times the disk's) resting on the ground, one
 XM430-W350 turning a disk about the vertical, so gravity puts no load on the joint. The joint's
@@ -82,10 +84,13 @@ def write_stand(root, urdf):
 
 
 def test_a_light_joint_stays_on_the_back_emf_line_within_one_lcp_step(tmp_path):
-    """A joint so light (6e-3 kg m^2 with the armature) that one 16.7 ms step at 70 % of the
+    """The LCP step keeps a light joint's torque on the back-EMF line.
+
+    A joint so light (6e-3 kg m^2 with the armature) that one 16.7 ms step at 70 % of the
     stall torque (inside the envelope at rest) would carry it to 8 rad/s, far past its no-load
     speed: the LCP step predicts the end speed and keeps the torque on the back-EMF line, so it
-    never passes w0 (without the prediction the first step ends at 8 rad/s)."""
+    never passes w0 (without the prediction the first step ends at 8 rad/s).
+    """
     light = RobotModel.load(str(write_stand(tmp_path, STAND_URDF_TEMPLATE.format(
         disk_ixx=0.001, disk_izz=0.001))[0]))
     command = 0.7 * light.actuators.stall_torque[0]
@@ -158,8 +163,11 @@ def assert_on_envelope(robot, w_start, w_end, tau, ticks):
 
 # --- the model itself ------------------------------------------------------------------------
 def test_the_model_is_the_datasheet_line_and_the_current_limit(robot):
-    """Constants from the datasheet: stall torque at w = 0, zero net torque at w0, the back-EMF
-    slope tau_s / w0 of the net output torque, braking capped by the Current Limit's torque."""
+    """Constants from the datasheet.
+
+    Stall torque at w = 0, zero net torque at w0, the back-EMF slope tau_s / w0 of the net output
+    torque, braking capped by the Current Limit's torque.
+    """
     act = robot.actuators
     assert act.kinds == ('dynamixel',)
     ts, w0 = 4.1, 4.817
@@ -264,8 +272,11 @@ def test_at_stall_the_joint_gives_the_stall_torque(plant, robot):
 
 
 def test_braking_at_speed_gives_the_current_limited_torque(plant, robot):
-    """Spun up to the no-load speed, then full reverse command: the Current Limit's torque while
-    fast, then the braking line; the speed follows the model's ODE."""
+    """Spun up to the no-load speed, then full reverse command.
+
+    The Current Limit's torque while fast, then the braking line; the speed follows the model's
+    ODE.
+    """
     name, backend, speed_tol = plant
     full = robot.actuators.command_limit[0]
     up = int(round(2.0 / DT))
@@ -308,8 +319,11 @@ def emulator_speed_up(stand, tmp_path, physics, counts, ticks):
 
 
 def read(method, port, address, attempts=5):
-    """A register of servo 1 read with dynamixel-sdk, retried on a reply timeout (a loaded
-    machine can delay the emulator's reply past the SDK's short packet timeout)."""
+    """A register of servo 1 read with dynamixel-sdk.
+
+    Retried on a reply timeout (a loaded machine can delay the emulator's reply past the SDK's
+    short packet timeout).
+    """
     for _ in range(attempts):
         value, result, _ = method(port, 1, address)
         if result == sdk.COMM_SUCCESS:
@@ -325,7 +339,7 @@ def emulated(stand, robot, tmp_path_factory):
     limit = joint.model.current_limit
     n = int(round(2.5 / DT))
     ws, cur = emulator_speed_up(stand, tmp_path_factory.mktemp('bus'), 'mujoco',
-                                   [limit] * n, n)
+                                [limit] * n, n)
     w = np.array([units.velocity_to_rad_s(int(x)) * joint.direction for x in ws])
     tau = np.array([units.current_to_torque(int(x), joint.model, joint.direction) for x in cur])
     return w, tau
@@ -353,8 +367,11 @@ def test_emulator_present_velocity_reaches_but_never_exceeds_the_no_load_speed(r
 
 
 def test_the_three_plants_agree_on_the_same_speed_up(plant, robot, emulated):
-    """MuJoCo, the LCP simulator and the emulator: the same speed and torque trajectory of the
-    full-command speed-up, speed within 5 % of w0 and torque within 10 % of the stall torque."""
+    """MuJoCo, the LCP simulator and the emulator.
+
+    The same speed and torque trajectory of the full-command speed-up, speed within 5 % of w0 and
+    torque within 10 % of the stall torque.
+    """
     name, backend, _ = plant
     t, w_start, w_end, tau = speed_up(plant, robot)
     w_emu, tau_emu = emulated

@@ -70,9 +70,11 @@ def _refused(case, tmp_path, run):
 
 @pytest.mark.parametrize('case', BAD, ids=[c.case for c in BAD])
 def test_bad_input_is_refused_before_work(case, tmp_path, capsys):
-    """Exit 2, one line naming the cause (the case's text), no traceback, nothing started
-    (the CLI's main in this process: the same code as the command, without 5 s of imports per
-    case; test_bad_input_in_a_real_process runs some as processes)."""
+    """Exit 2, one line naming the cause (the case's text), no traceback.
+
+    Nothing started (the CLI's main in this process: the same code as the command, without 5 s of
+    imports per case; test_bad_input_in_a_real_process runs some as processes).
+    """
     import signal
 
     from rotation_control.cli import main
@@ -108,9 +110,11 @@ def test_bad_input_in_a_real_process(case, tmp_path):
 
 
 def test_node_failing_configuration_stops_the_graph_without_tracebacks(tmp_path):
-    """servo_bringup on a port that does not exist: hardware_interface's configure fails with one
-    ERROR line and it exits non-zero; the launcher stops the others (some still importing) and
-    exits 1; no process prints a traceback."""
+    """servo_bringup on a port that does not exist.
+
+    Hardware_interface's configure fails with one ERROR line and it exits non-zero; the launcher
+    stops the others (some still importing) and exits 1; no process prints a traceback.
+    """
     procs = Processes(next_domain(), tmp_path)
     try:
         launcher = procs.start('launch', [sys.executable, '-m', 'rotation_control.cli', 'launch',

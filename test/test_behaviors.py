@@ -38,9 +38,11 @@ def test_a_push_far_too_strong_is_not_survived(robot):
 
 
 def test_reference_motion_interpolates_and_wraps_like_np_interp(robot):
-    """Keyframe playback against np.interp joint by joint: inside the keyframes, across the
-    periodic wrap (many periods away, negative times), and clamped when not periodic; the
-    phase-locked time is the inverse of the keyframe phases."""
+    """Keyframe playback against np.interp joint by joint.
+
+    Inside the keyframes, across the periodic wrap (many periods away, negative times), and clamped
+    when not periodic; the phase-locked time is the inverse of the keyframe phases.
+    """
     from rotation_control.control.reference_motion import ReferenceMotion
     keyframes = [{'t': 0.0, 'phase': 0.0, 'pose': {robot.joint_names[0]: 0.2}},
                  {'t': 0.4, 'phase': 1.0, 'pose': {robot.joint_names[0]: -0.5,
@@ -62,10 +64,11 @@ def test_reference_motion_interpolates_and_wraps_like_np_interp(robot):
     np.testing.assert_allclose(b, periodic.pose(0.3))
 
 
-
 def test_reference_motion_releases_contacts_over_its_phase_spans(robot):
-    """A motion's ``release`` spans name the contacts the supervisor does not offer to the QP
-    there (Section VI), by phase mod the cycle; a span must run forwards."""
+    """A motion's ``release`` spans name contacts the supervisor withholds from the QP.
+
+    Withheld there (Section VI), by phase mod the cycle; a span must run forwards.
+    """
     from rotation_control.control.reference_motion import ReferenceMotion
     from rotation_control.errors import ConfigError
     keyframes = [{'t': 0.0, 'phase': 0.0}, {'t': 1.0, 'phase': 2 * np.pi}]
@@ -83,9 +86,12 @@ def test_reference_motion_releases_contacts_over_its_phase_spans(robot):
 
 
 def test_forward_roll_excursion_reference_integrates_the_target_av_within_its_lead(robot):
-    """With `excursion_lead`, the roll axis's reference excursion is Eq. 4's phi_hat = sum of
-    omega_hat h, kept within the lead of the body's excursion: a stalled body is asked for at most
-    `lead` more, a body running ahead is pulled back by at most `lead`; without it phi_hat = phi."""
+    """With `excursion_lead`.
+
+    The roll axis's reference excursion is Eq. 4's phi_hat = sum of omega_hat h, kept within the
+    lead of the body's excursion: a stalled body is asked for at most `lead` more, a body running
+    ahead is pulled back by at most `lead`; without it phi_hat = phi.
+    """
     from types import SimpleNamespace
 
     import pinocchio as pin
@@ -110,9 +116,12 @@ def test_forward_roll_excursion_reference_integrates_the_target_av_within_its_le
     assert reference(behavior, 2.0) == pytest.approx(2.0 - lead)   # the body ran ahead
     assert reference(plain, 0.7) == pytest.approx(0.7)
 
+
 def test_by_sim_settings_merge_over_the_section_for_that_simulator_only():
-    """A behavior's by_sim entry changes only what it names, only under that simulator, and an
-    unknown simulator name in it is an error listing the valid ones."""
+    """A behavior's by_sim entry changes only what it names, only under that simulator.
+
+    And an unknown simulator name in it is an error listing the valid ones.
+    """
     from rotation_control.behaviors import behavior_section
     from rotation_control.errors import ConfigError
     section = {'speed': 1.0, 'controller': {'contact_margin': 0.005, 'zero_work': {'weight': 1.0}},

@@ -122,9 +122,11 @@ def test_missing_config_file_lists_configs():
 
 @pytest.mark.parametrize('loop_solver', ['', 'daqp'])
 def test_bench_wbc_prints_its_figures_as_json(loop_solver):
-    """`rotation-control bench wbc --json` on a short roll: per-tick and per-solve figures, each
-    solver's ratio to the loop's own (warm ProxQP, or DAQP with --loop-solver daqp), the QP
-    sizes with and without tau, and the targets."""
+    """`rotation-control bench wbc --json` on a short roll.
+
+    Per-tick and per-solve figures, each solver's ratio to the loop's own (warm ProxQP, or DAQP
+    with --loop-solver daqp), the QP sizes with and without tau, and the targets.
+    """
     import json
     import subprocess
     import sys
@@ -153,8 +155,10 @@ def test_bench_wbc_prints_its_figures_as_json(loop_solver):
 
 
 def test_bench_graph_real_time_factor_over_the_first_10_s():
-    """The lockstep figures' first-10-s real-time factor: 600 ticks of 1/60 s over their wall
-    time; None when the run had fewer ticks."""
+    """The lockstep figures' first-10-s real-time factor.
+
+    600 ticks of 1/60 s over their wall time; None when the run had fewer ticks.
+    """
     from rotation_control.benchmarks.graph import _lockstep_figures
     stats = {'real_time_factor': 4.0, 'ticks': 700, 'step_wall_s': [0.5 + 0.004 * i for i in range(700)],
              'cpu_ms_per_tick': {}, 'exit_codes': {'control': 0}}

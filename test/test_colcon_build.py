@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The colcon path: ``colcon build`` of this package in a fresh workspace, then the installed
-entry points (``lib/rotation_control/*``) run from the install space with the data in
+"""The colcon path.
+
+``colcon build`` of this package in a fresh workspace, then the installed entry points
+(``lib/rotation_control/*``) run from the install space with the data in
 ``share/rotation_control``, not from the source tree.
 
 colcon-common-extensions and colcon-ros come from PyPI (the test extras). The workspace gets a
@@ -98,8 +100,10 @@ def test_installed_cli_runs_hold(install, tmp_path):
 
 
 def test_installed_composed_graph_and_recorder(install, tmp_path):
-    """The whole sim_roll graph in the installed ``rotation_control_nodes``, recorded by the
-    installed ``recorder``, with the graph file only the install space has."""
+    """The whole sim_roll graph in the installed ``rotation_control_nodes``.
+
+    Recorded by the installed ``recorder``, with the graph file only the install space has.
+    """
     prefix, env = install
     env = dict(env, **{k: v for k, v in ros_env(next_domain()).items()
                        if k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE', 'MUJOCO_GL',

@@ -1,7 +1,10 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The documentation stays usable: README within its size, every relative link resolves, and the
-ROS interface reference names every parameter and graph argument the code declares."""
+"""The documentation stays usable.
+
+README within its size, every relative link resolves, and the ROS interface reference names every
+parameter and graph argument the code declares.
+"""
 import importlib
 import re
 from pathlib import Path
@@ -41,8 +44,10 @@ def test_readme_is_short():
 
 
 def test_the_link_checker_sees_links_and_broken_ones(tmp_path):
-    """The checker below finds relative links, skips code, and tells a broken link from a good
-    one (so its passing means something)."""
+    """The checker below finds relative links, skips code.
+
+    And tells a broken link from a good one (so its passing means something).
+    """
     (tmp_path / 'there.md').write_text('# A heading, here\n')
     page = tmp_path / 'page.md'
     page.write_text('[ok](there.md#a-heading-here) [gone](missing.md) `[code](no.md)`\n'
@@ -124,8 +129,11 @@ def _subparser(parser, name):
 
 
 def test_readme_commands_use_only_options_the_cli_has():
-    """Every `rotation-control SUBCOMMAND ... --option` line of the README's code blocks names an
-    option that subcommand's parser has (for `bench NAME`, that benchmark's, or any of them)."""
+    """The README's command lines name only options their parsers have.
+
+    Every `rotation-control SUBCOMMAND ... --option` line of the README's code blocks names an
+    option that subcommand's parser has (for `bench NAME`, that benchmark's, or any of them).
+    """
     from rotation_control.cli import build_parser
     parser = build_parser()
     text = (ROOT / 'README.md').read_text()

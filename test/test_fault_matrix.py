@@ -116,7 +116,8 @@ def test_no_fault_no_error(graph):
 
     A transfer retried now and then is tolerated (the driver counts it without a warning, see
     DriverSettings.warn_retries): on a shared CI machine a reply can come after the timeout.
-    The soak of docs/measurements/bus_latency.md checks missing replies over 10 minutes."""
+    The soak of docs/measurements/bus_latency.md checks missing replies over 10 minutes.
+    """
     from diagnostic_msgs.msg import DiagnosticStatus
     wait_for(lambda: graph['probe'].get('diag'), 10, what='/diagnostics')
     level, message, driver = _status(graph['probe'].latest('diag'))
@@ -130,8 +131,11 @@ def test_no_fault_no_error(graph):
 
 @pytest.mark.parametrize('kind', list(FAULTS))
 def test_fault(graph, kind):
-    """Inject one fault: ERROR on /diagnostics in the safe state (torque off), recovery with the
-    cause named, no process died."""
+    """Inject one fault.
+
+    ERROR on /diagnostics in the safe state (torque off), recovery with the cause named, no process
+    died.
+    """
     from diagnostic_msgs.msg import DiagnosticStatus
     lines, cause = FAULTS[kind]
     launcher = graph['launcher']
@@ -177,9 +181,12 @@ def test_fault(graph, kind):
 
 
 def test_nothing_out_of_limits_reached_the_bus(graph):
-    """Through every fault: every torque applied to the simulated robot finite and within the
-    effort limits; no servo refused a write for a value beyond its limits (checked at exit in
-    test_graph_recording_says_how_it_ended)."""
+    """Through every fault.
+
+    Every torque applied to the simulated robot finite and within the effort limits; no servo
+    refused a write for a value beyond its limits (checked at exit in
+    test_graph_recording_says_how_it_ended).
+    """
     from rotation_control.model import RobotModel
     from rotation_control.servo import units
     from rotation_control.servo.config import load_bus_config
@@ -198,8 +205,11 @@ def test_nothing_out_of_limits_reached_the_bus(graph):
 
 
 def test_graph_recording_says_how_it_ended(graph):
-    """SIGINT: the launcher exits 0 (every process cleanly); the hardware node's statistics file
-    is whole and says interrupted: SIGINT; the emulator refused no out-of-limit write."""
+    """SIGINT: the launcher exits 0 (every process cleanly).
+
+    The hardware node's statistics file is whole and says interrupted: SIGINT; the emulator refused
+    no out-of-limit write.
+    """
     launcher, emulator = graph['launcher'], graph['emulator']
     launcher.send_signal(signal.SIGINT)
     code = launcher.wait(timeout=60)

@@ -1,7 +1,10 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The feasibility report (rotation_control/feasibility.py): per joint peak speed and torque and
-the share of ticks at the envelope's edge, in every run log and from `rotation-control report`."""
+"""The feasibility report (rotation_control/feasibility.py).
+
+Per joint peak speed and torque and the share of ticks at the envelope's edge, in every run log and
+from `rotation-control report`.
+"""
 import json
 
 import numpy as np

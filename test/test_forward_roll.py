@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""Forward roll acceptance (issue 3, item 2; issue 4 under --sim lcp): the real behavior, 10 s in
-MuJoCo and in our LCP simulator (and in MuJoCo with DAQP as the QP solver), judged by roll_report.
+"""Forward roll acceptance (issue 3, item 2; issue 4 under --sim lcp).
+
+The real behavior, 10 s in MuJoCo and in our LCP simulator (and in MuJoCo with DAQP as the QP
+solver), judged by roll_report.
 
 From a crouch the humanoid rolls forward continuously: at least 3 full cycles (roll_report's
 cycles: push-off of the feet to the next push-off), each advancing the whole-body excursion about
@@ -41,9 +43,11 @@ UNDER_ENVELOPE = ('issue 17: under the servos\' torque-speed envelope the roll a
 
 @pytest.fixture(scope='module', params=['mujoco', 'lcp', 'mujoco+daqp'])
 def roll(robot, request):
-    """(run log, roll report) of the forward roll behavior of config/behaviors.yaml, in MuJoCo
-    and in the LCP simulator (with the behavior's by_sim settings for it), and in MuJoCo with
-    DAQP as the controller's QP solver (``solver: daqp``) instead of ProxSuite."""
+    """(run log, roll report) of the forward roll behavior of config/behaviors.yaml.
+
+    In MuJoCo and in the LCP simulator (with the behavior's by_sim settings for it), and in MuJoCo
+    with DAQP as the controller's QP solver (``solver: daqp``) instead of ProxSuite.
+    """
     sim, _, solver = request.param.partition('+')
     behavior = make_behavior('forward_roll', robot, sim=sim)
     if solver:
@@ -77,8 +81,11 @@ def test_every_cycle_advances_the_excursion_by_two_pi(roll):
 
 @pytest.mark.xfail(strict=True, reason=UNDER_ENVELOPE)
 def test_cycles_are_evenly_paced(roll):
-    """Not one of the issue's criteria, a check of our own, in every simulator alike (before
-    the envelope, the LCP roll's cycles of 2.90, 2.15 and 2.45 s were 16 % from their mean)."""
+    """Not one of the issue's criteria, a check of our own.
+
+    In every simulator alike (before the envelope, the LCP roll's cycles of 2.90, 2.15 and 2.45 s
+    were 16 % from their mean).
+    """
     _, report = roll
     durations = np.array(report['cycle_durations_s'])
     assert len(durations) >= 2, report  # the count itself: test_rolls_at_least_three_full_cycles
@@ -130,8 +137,11 @@ def _offset_roll(robot, offsets):
                    '1.50 s for -1e-5), 4.17 and 4.25 rad in 10 s, 6.5 and 5.9 deg out of plane')
 @pytest.mark.parametrize('delta', [1e-5, -1e-5])
 def test_survives_a_small_asymmetry_at_the_start(robot, delta):
-    """A 1e-5 rad offset of one hip roll joint (MuJoCo's first step makes it about 1e-3 rad
-    between the legs): the symmetry objective keeps the roll going and in the plane."""
+    """A 1e-5 rad offset of one hip roll joint.
+
+    (MuJoCo's first step makes it about 1e-3 rad between the legs): the symmetry objective keeps
+    the roll going and in the plane.
+    """
     report = _offset_roll(robot, {'l_hip_roll': delta})
     assert report['cycles'] >= MIN_CYCLES, report
     assert report['max_out_of_plane_deg'] < MAX_OUT_OF_PLANE_DEG, report

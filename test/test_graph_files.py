@@ -66,8 +66,10 @@ def test_arguments_substitute_with_yaml_types_and_conditions():
 
 
 def test_flight_planner_is_started_only_when_asked():
-    """sim_roll runs the flight planner with flight_planner:=true, on sim time, at the control
-    rate; by default it is not started."""
+    """sim_roll runs the flight planner with flight_planner:=true, on sim time.
+
+    At the control rate; by default it is not started.
+    """
     graph = Graph.load('sim_roll')
     assert 'flight_planner' not in {s.name for s in graph.resolve()}
     specs = {s.name: s for s in graph.resolve({'flight_planner': 'true', 'control_rate': '120'})}
@@ -129,9 +131,12 @@ def _fake_launch_api(monkeypatch):
 @pytest.mark.parametrize('name, overrides', [(g, {}) for g in GRAPHS]
                          + [('sim_roll', {'flight_planner': 'true'})])
 def test_launch_description_starts_what_the_launcher_starts(name, overrides, monkeypatch):
-    """The ros2 launch builder declares every argument and makes one Node per process with
-    the same parameters the `rotation-control launch` command writes (also with an argument
-    given, as launch passes it: a string)."""
+    """The ros2 launch builder matches `rotation-control launch`.
+
+    It declares every argument and makes one Node per process with the same parameters the
+    `rotation-control launch` command writes (also with an argument given, as launch passes it: a
+    string).
+    """
     _fake_launch_api(monkeypatch)
     from rotation_control.launch_graph import launch_description
     graph = Graph.load(name)
@@ -167,8 +172,10 @@ def test_cli_dry_run_prints_every_process(capsys):
 
 
 def test_a_process_of_another_package_is_skipped_only_when_optional():
-    """A process from a package that is not installed: started nowhere when `optional`, a
-    ConfigError naming the package otherwise."""
+    """A process from a package that is not installed.
+
+    Started nowhere when `optional`, a ConfigError naming the package otherwise.
+    """
     from rotation_control.launch_graph import ProcessSpec, executable_command
     spec = ProcessSpec(name='viewer', package='no_such_ros_package', executable='viewer')
     with pytest.raises(ConfigError, match='no_such_ros_package'):

@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""sim_roll through `rotation-control launch`, in launch_testing's shape: bring the graph up,
-wait for topics, assert on them, kill the controller, then check every exit code.
+"""sim_roll through `rotation-control launch`, in launch_testing's shape.
+
+Bring the graph up, wait for topics, assert on them, kill the controller, then check every exit
+code.
 
 Real processes on real DDS (loopback, a domain per test). The whole-graph run uses `hold`, whose
 torques are cheap, so the checks are on the graph and not on the QP; the forward roll through
@@ -9,7 +11,6 @@ the graph is its own test.
 """
 import math
 import signal
-import subprocess
 import sys
 import time
 
@@ -88,8 +89,11 @@ def test_clock_and_joint_states_rates(graph):
 
 
 def test_tf_places_every_link_and_the_base_where_odom_says(graph):
-    """/tf: odom -> base_link (the pose /odom has for the same stamp) and a transform to every
-    other link of /robot_description from its parent, so RViz and Foxglove show the robot."""
+    """/tf.
+
+    Odom -> base_link (the pose /odom has for the same stamp) and a transform to every other link
+    of /robot_description from its parent, so RViz and Foxglove show the robot.
+    """
     import xml.etree.ElementTree as ET
 
     from tf2_msgs.msg import TFMessage   # built by .ci/bootstrap where ROS 2 is the PyPI wheels
@@ -123,8 +127,11 @@ def test_tf_places_every_link_and_the_base_where_odom_says(graph):
 
 
 def test_joint_commands_carry_position_and_velocity_targets(graph):
-    """/joint_commands: torques, and for servos that close their own loop a position and a
-    velocity per joint; `hold` has no QP, so its targets are its reference pose at rest."""
+    """/joint_commands.
+
+    Torques, and for servos that close their own loop a position and a velocity per joint; `hold`
+    has no QP, so its targets are its reference pose at rest.
+    """
     from rotation_control.model import RobotModel
     _, _, probe = graph
     robot = RobotModel.load()
@@ -137,8 +144,11 @@ def test_joint_commands_carry_position_and_velocity_targets(graph):
 
 
 def test_joint_command_gains_are_latched_with_the_configured_gains(graph):
-    """/joint_command_gains (latched, so a probe that joins late gets it): every joint named,
-    position = kp [N m/rad] and velocity = kd [N m s/rad] of the robot's servo_gains."""
+    """/joint_command_gains (latched, so a probe that joins late gets it).
+
+    Every joint named, position = kp [N m/rad] and velocity = kd [N m s/rad] of the robot's
+    servo_gains.
+    """
     from rotation_control.control.servo_targets import ServoGains
     from rotation_control.control.wbc_controller import load_config
     from rotation_control.model import RobotModel
@@ -154,8 +164,11 @@ def test_joint_command_gains_are_latched_with_the_configured_gains(graph):
 
 
 def assert_odom_matches_the_runner(odom):
-    """/odom (stamp -> msg) of a `hold` graph: its base position two ticks before the newest
-    equals the in-process Runner's after as many ticks, to 1e-9 m."""
+    """/odom (stamp -> msg) of a `hold` graph.
+
+    Its base position two ticks before the newest equals the in-process Runner's after as many
+    ticks, to 1e-9 m.
+    """
     from rotation_control.behaviors import make_behavior
     from rotation_control.model import RobotModel
     from rotation_control.runner import Runner
@@ -179,8 +192,10 @@ def test_graph_reproduces_the_in_process_runner(graph):
 
 
 def test_controller_killed_safe_command_then_resume(graph):
-    """Controller killed: safe command within 3 ticks, logged, WARN on /diagnostics; the
-    launcher respawns it and the hardware resumes controller commands."""
+    """Controller killed: safe command within 3 ticks, logged, WARN on /diagnostics.
+
+    The launcher respawns it and the hardware resumes controller commands.
+    """
     from diagnostic_msgs.msg import DiagnosticStatus
     _, launcher, probe = graph
     pid = launcher_pids(log_text(launcher))['wbc_controller']
@@ -196,6 +211,7 @@ def test_controller_killed_safe_command_then_resume(graph):
     # From the applied commands: after the last controller tick, the next ones are joint damping.
     # The /diagnostics WARN can reach the probe before that tick's applied command and joint
     # state do (on loaded cores by a good fraction of a second): poll for them.
+
     def safe_commands():
         joints = {stamp_of(m): np.asarray(m.velocity) for _, m in probe.get('joints')}
         applied = [(t, stamp_of(m), np.asarray(m.effort)) for t, m in probe.get('applied')]
@@ -233,10 +249,13 @@ def test_every_process_exits_cleanly_on_sigint(graph):
 
 
 def test_composed_graph_in_one_process_reproduces_the_in_process_runner(tmp_path):
-    """composed:=true: hardware, estimator, supervisor, controller and behavior manager in one
-    process, messages handed over in-process where nothing else listens (this probe listens
-    to /odom and /active_contacts, which then go through DDS); lockstep ticks every 1/60 s, the
-    same base position as the Runner's, and a clean exit on SIGINT."""
+    """composed:=true.
+
+    Hardware, estimator, supervisor, controller and behavior manager in one process, messages
+    handed over in-process where nothing else listens (this probe listens to /odom and
+    /active_contacts, which then go through DDS); lockstep ticks every 1/60 s, the same base
+    position as the Runner's, and a clean exit on SIGINT.
+    """
     domain = next_domain()
     procs = Processes(domain, tmp_path)
     launcher = launch(procs, 'composed:=true', 'command_timeout:=0.5')
@@ -288,16 +307,18 @@ UNDER_ENVELOPE = ('issue 17: under the servos\' torque-speed envelope (issue 16)
 
 @pytest.mark.xfail(strict=True, reason=UNDER_ENVELOPE)
 @pytest.mark.parametrize('composed, sim, target', [(False, 'mujoco', 1.0), (True, 'mujoco', 1.0),
-                                                    (True, 'lcp', 2.0)],
+                                                   (True, 'lcp', 2.0)],
                          ids=['one_process_per_node', 'composed', 'composed_lcp'])
 def test_forward_roll_completes_through_the_graph(tmp_path, composed, sim, target):
-    """forward_roll through the graph: revolutions counted from /rotation_indices/excursion
-    within 8 s of simulated time (one in MuJoCo; two in the LCP simulator, which the roll reaches
-    only with the behavior's by_sim settings reaching the supervisor and the controller: with
-    MuJoCo's it stops at 0.9).
+    """forward_roll through the graph.
+
+    Revolutions counted from /rotation_indices/excursion within 8 s of simulated time (one in
+    MuJoCo; two in the LCP simulator, which the roll reaches only with the behavior's by_sim
+    settings reaching the supervisor and the controller: with MuJoCo's it stops at 0.9).
 
     Composed, the controller's second pass starts from the supervisor's first (one shared
-    BehaviorStep), which the controller logs."""
+    BehaviorStep), which the controller logs.
+    """
     domain = next_domain()
     procs = Processes(domain, tmp_path)
     launcher = launch(procs, 'behavior:=forward_roll', 'command_timeout:=0.5', f'sim:={sim}',
@@ -325,8 +346,11 @@ def test_forward_roll_completes_through_the_graph(tmp_path, composed, sim, targe
 
 
 def test_estimator_from_imu_and_legs_tracks_ground_truth(tmp_path):
-    """ground_truth:=false: /odom from the IMU and leg kinematics stays near the simulator's
-    base (orientation from the IMU, height and drift from the lowest contact)."""
+    """ground_truth:=false.
+
+    /odom from the IMU and leg kinematics stays near the simulator's base (orientation from the
+    IMU, height and drift from the lowest contact).
+    """
     from nav_msgs.msg import Odometry
 
     from rotation_control.nodes import qos
@@ -369,8 +393,10 @@ def test_estimator_from_imu_and_legs_tracks_ground_truth(tmp_path):
 
 
 def test_perturbed_plant_through_the_graph(tmp_path):
-    """perturb:= reaches the hardware_interface's simulated plant (composed, in one process): it
-    logs the spec and what it drew, starts from the offset pose and ticks."""
+    """perturb:= reaches the hardware_interface's simulated plant (composed, in one process).
+
+    It logs the spec and what it drew, starts from the offset pose and ticks.
+    """
     import json
     domain = next_domain()
     procs = Processes(domain, tmp_path)

@@ -77,8 +77,10 @@ def test_loads_in_pinocchio_and_mujoco_with_the_same_mass(hc1):
 
 @pytest.mark.parametrize('height, mass', [(1.75, 70.0), (1.60, 55.0), (1.90, 95.0)])
 def test_total_mass_and_height_are_the_ones_asked(height, mass):
-    """Total mass to 1e-5 relative; standing height (top of the head sphere to the soles, all
-    joints 0) to 0.5 mm."""
+    """Total mass to 1e-5 relative.
+
+    Standing height (top of the head sphere to the soles, all joints 0) to 0.5 mm.
+    """
     model = pin.buildModelFromXML(generate_urdf(height, mass), pin.JointModelFreeFlyer())
     assert sum(i.mass for i in model.inertias) == pytest.approx(mass, rel=1e-5)
     if height == 1.75:
@@ -86,8 +88,11 @@ def test_total_mass_and_height_are_the_ones_asked(height, mass):
 
 
 def test_every_inertia_is_physical(hc1):
-    """Each link: positive mass, a positive definite inertia at its CM that satisfies the
-    triangle inequality (I_a + I_b >= I_c)."""
+    """Each link.
+
+    Positive mass, a positive definite inertia at its CM that satisfies the triangle inequality
+    (I_a + I_b >= I_c).
+    """
     for link in hc1._link_names:
         if link in ('universe', 'root_joint'):
             continue
@@ -99,8 +104,10 @@ def test_every_inertia_is_physical(hc1):
 
 
 def test_segment_masses_are_de_levas_within_2_percent(hc1, links_by_segment):
-    """Each segment (its link and the links inside its multi-DOF joint) weighs the table's
-    fraction of the 70 kg body mass within 2 %."""
+    """Each segment weighs the table's fraction of the 70 kg body mass within 2 %.
+
+    A segment: its link and the links inside its multi-DOF joint.
+    """
     seen = {}
     for link, segment in links_by_segment.items():
         seen[segment] = seen.get(segment, 0.0) + _link_inertia(hc1, link).mass
@@ -125,8 +132,11 @@ def _joint_position(robot, joint):
     ('thorax', 'upper_trunk', 'neck_yaw', 'thoracic_yaw'),       # CERV -> XYPH
 ])
 def test_segment_cm_and_radii_of_gyration_are_de_levas(hc1, link, segment, proximal, distal):
-    """The segment link's CM lies on its endpoints' line at the table's fraction from the first
-    endpoint; its longitudinal and sagittal radii of gyration are the table's x the length."""
+    """The segment link's CM and radii of gyration are the table's.
+
+    The CM lies on its endpoints' line at the table's fraction from the first endpoint; its
+    longitudinal and sagittal radii of gyration are the table's x the length.
+    """
     a, b = _joint_position(hc1, proximal), _joint_position(hc1, distal)
     length = np.linalg.norm(b - a)
     frame = hc1.model.frames[hc1.model.getFrameId(link)]
@@ -142,8 +152,10 @@ def test_segment_cm_and_radii_of_gyration_are_de_levas(hc1, link, segment, proxi
 
 
 def test_at_least_30_dofs_with_the_human_joint_structure(hc1):
-    """2-segment spine (3 DOF each), 3-DOF neck, shoulders and hips, elbows, knees, >= 1-DOF
-    wrists and 2-DOF ankles."""
+    """2-segment spine (3 DOF each), 3-DOF neck, shoulders and hips, elbows, knees.
+
+    >= 1-DOF wrists and 2-DOF ankles.
+    """
     names = set(hc1.joint_names)
     assert hc1.na >= 30
     for prefix, dofs in (('lumbar', 3), ('thoracic', 3), ('neck', 3), ('l_shoulder', 3),
@@ -163,8 +175,11 @@ def test_at_least_30_dofs_with_the_human_joint_structure(hc1):
     ('l_wrist_dev', -20, 30),
 ])
 def test_joint_ranges_are_the_cited_ones(hc1, joint, lower_deg, upper_deg):
-    """AAOS average ranges (thoracolumbar split equally between the two spine joints; shoulder
-    adduction Kapandji's 30 deg); right-side roll and yaw ranges mirrored."""
+    """Joint ranges are AAOS averages.
+
+    The thoracolumbar range is split equally between the two spine joints; shoulder adduction is
+    Kapandji's 30 deg; right-side roll and yaw ranges mirrored.
+    """
     i = hc1.joint_index(joint)
     assert math.degrees(hc1.lower[i]) == pytest.approx(lower_deg, abs=1e-4)
     assert math.degrees(hc1.upper[i]) == pytest.approx(upper_deg, abs=1e-4)
@@ -180,9 +195,11 @@ def test_torque_and_speed_limits_are_the_cited_ones(hc1):
 
 
 def test_every_link_a_roll_can_touch_has_a_contact_candidate(hc1):
-    """Head, trunk (front and back), pelvis, arms, hands, thighs, knees, shins and feet carry
-    collision geometry that the robot config offers as contact candidates; every collision
-    of the URDF is a candidate; the feet are boxes named after their links."""
+    """Head, trunk (front and back), pelvis, arms, hands, thighs, knees.
+
+    Shins and feet carry collision geometry that the robot config offers as contact candidates;
+    every collision of the URDF is a candidate; the feet are boxes named after their links.
+    """
     links = {c.link for c in hc1.contacts}
     assert set(TOUCHABLE) <= links
     root = ET.parse(share_dir() / 'urdf' / 'hc1.urdf').getroot()
@@ -198,8 +215,10 @@ def test_every_link_a_roll_can_touch_has_a_contact_candidate(hc1):
 
 
 def test_a_collision_pinocchio_cannot_read_is_a_clear_error(tmp_path, hc1):
-    """pinocchio's URDF parser drops a link's every collision when one is a <capsule>; the
-    model refuses such a URDF, saying so, instead of losing contact geometry silently."""
+    """pinocchio's URDF parser drops a link's every collision when one is a <capsule>.
+
+    The model refuses such a URDF, saying so, instead of losing contact geometry silently.
+    """
     text = urdf_path('hc1.urdf').read_text().replace(
         '<sphere radius="0.0385"/></geometry>\n    </collision>',
         '<capsule radius="0.0385" length="0.1"/></geometry>\n    </collision>', 1)

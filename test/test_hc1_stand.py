@@ -22,9 +22,12 @@ def hc1():
 @pytest.mark.slow
 @pytest.mark.parametrize('sim', ['mujoco', 'lcp'])
 def test_hc1_stands_20_s_at_60_hz(hc1, sim):
-    """20 s of QP standing at 60 Hz: no QP failure, the feet always in the control and the only
-    parts touching, the CM at standing height within 3 % and within 2 % of the height of where
-    it started horizontally, and still at the end (CM speed below 1 % of the height per s)."""
+    """20 s of QP standing at 60 Hz.
+
+    No QP failure, the feet always in the control and the only parts touching, the CM at standing
+    height within 3 % and within 2 % of the height of where it started horizontally, and still at
+    the end (CM speed below 1 % of the height per s).
+    """
     log = Runner(hc1, make_backend(sim, hc1, control_dt=1 / 60),
                  make_behavior('stand', hc1, dt=1 / 60, sim=sim)).run(20.0)
     assert len(log['t']) == 1200
@@ -44,9 +47,11 @@ def test_hc1_stands_20_s_at_60_hz(hc1, sim):
 
 
 def test_hc1_with_the_papers_pose_damping_falls(hc1):
-    """Negative control for the gains in config/hc1.yaml: with config/wbc.yaml's pose gains
-    (kp 100/s^2, kd 20/s) Eq. 6's diag(M) scaling overshoots on HC-1's trunk and hips at 60 Hz,
-    and it is down (CM below 80 % of its start) within 3 s."""
+    """Negative control for the gains in config/hc1.yaml.
+
+    With config/wbc.yaml's pose gains (kp 100/s^2, kd 20/s) Eq. 6's diag(M) scaling overshoots on
+    HC-1's trunk and hips at 60 Hz, and it is down (CM below 80 % of its start) within 3 s.
+    """
     behavior = make_behavior('stand', hc1, dt=1 / 60, sim='mujoco')
     from rotation_control.control.wbc_controller import WholeBodyController, load_config
     cfg = load_config({'pose': {'kp': 100.0, 'kd': 20.0},

@@ -1,7 +1,10 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""docs/measurements pages are written from a benchmark's own figures, with the command that
-reproduces them: a real (short) `bench bus` run, its page, and the page's command run again."""
+"""docs/measurements pages are written from a benchmark's own figures.
+
+With the command that reproduces them: a real (short) `bench bus` run, its page, and the page's
+command run again.
+"""
 import json
 import os
 import shlex
@@ -55,8 +58,11 @@ def test_page_holds_the_figures_machine_commit_and_command(bus_run):
 
 
 def test_command_spells_out_every_option_and_reproduces_the_figures(bus_run, tmp_path):
-    """The printed command names each option with its value (defaults included, output options
-    left out), and running it gives the same figures (wire time is deterministic)."""
+    """The printed command names each option with its value.
+
+    (defaults included, output options left out), and running it gives the same figures (wire time
+    is deterministic).
+    """
     _, record, printed = bus_run
     words = shlex.split(record['command'])
     assert words[:3] == ['rotation-control', 'bench', 'bus']

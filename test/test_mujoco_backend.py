@@ -70,10 +70,13 @@ def test_control_period_and_physics_timestep(robot):
 
 
 def test_torques_are_clipped_to_the_actuator_envelope(robot, backend):
-    """A command beyond every limit is applied at the envelope's edge: the Current Limit's last
-    whole count cut by the back-EMF line at the joint speed of each substep (model/actuator.py):
-    never more than the stall torque in the direction of motion from rest, and the mean over
-    the period between the envelope at the period's end speed and the stall torque."""
+    """A command beyond every limit is applied at the envelope's edge.
+
+    The Current Limit's last whole count cut by the back-EMF line at the joint speed of each
+    substep (model/actuator.py): never more than the stall torque in the direction of motion from
+    rest, and the mean over the period between the envelope at the period's end speed and the stall
+    torque.
+    """
     backend.reset(robot.standing_configuration('stand', clearance=0.2))
     backend.step(10 * robot.effort_limit)
     applied = backend.applied_torque()

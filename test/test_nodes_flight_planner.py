@@ -35,8 +35,11 @@ def topics():
 
 
 def replan(probe):
-    """Ask the node for a re-plan; (success, message) from the service, or (None, '') where
-    std_srvs is missing and the node listens on /flight_plan/replan instead."""
+    """Ask the node for a re-plan.
+
+    (success, message) from the service, or (None, '') where std_srvs is missing and the node
+    listens on /flight_plan/replan instead.
+    """
     try:
         from std_srvs.srv import Trigger
     except ImportError:
@@ -56,8 +59,10 @@ def replan(probe):
 
 @pytest.fixture(scope='module')
 def core_plan():
-    """The timeline (t, y, stage), boundaries, mass and landing foot targets of back_flip,
-    planned in this process by the core."""
+    """The timeline (t, y, stage), boundaries, mass and landing foot targets of back_flip.
+
+    Planned in this process by the core.
+    """
     from rotation_control.model import RobotModel
     from rotation_control.planner.flight_spec import FlightSpec
     from rotation_control.planner.robot_body import body_from_robot, landing_foot_targets
@@ -91,8 +96,11 @@ def planner(tmp_path_factory):
 
 
 def test_plan_status_on_diagnostics(planner):
-    """The plan's status: WARN naming the take-off speed the servos cannot give (RC-1 cannot
-    back-flip from standing), with the stage times and the planning time; logged too."""
+    """The plan's status.
+
+    WARN naming the take-off speed the servos cannot give (RC-1 cannot back-flip from standing),
+    with the stage times and the planning time; logged too.
+    """
     from diagnostic_msgs.msg import DiagnosticStatus
     _, proc, probe, _ = planner
     status = probe.latest('diag').status[0]
@@ -106,8 +114,10 @@ def test_plan_status_on_diagnostics(planner):
 
 
 def test_path_and_foot_targets_are_latched(planner, core_plan):
-    """A subscriber that joins after the timeline ended still gets the path, the landing foot
-    targets and the last stage (transient local)."""
+    """A subscriber that joins after the timeline ended still gets the path.
+
+    The landing foot targets and the last stage (transient local).
+    """
     _, _, _, domain = planner
     late = Probe(domain, {k: v for k, v in topics().items() if k in ('path', 'feet', 'stage')})
     try:
@@ -136,8 +146,11 @@ def test_path_and_foot_targets_are_latched(planner, core_plan):
 
 
 def test_replan_targets_follow_the_core_plan_through_every_stage(planner, core_plan):
-    """After a re-plan: stages takeoff -> flight -> landing -> done; each Odometry target at
-    stamp start + t is the core's plan at t (CM, CM velocity, omega, R_phi), world frame."""
+    """After a re-plan: stages takeoff -> flight -> landing -> done.
+
+    Each Odometry target at stamp start + t is the core's plan at t (CM, CM velocity, omega,
+    R_phi), world frame.
+    """
     from rotation_control.planner import so3
     from rotation_control.planner.centroidal_model import angular_velocity
     from rotation_control.nodes.conversions import quat_to_matrix
@@ -185,8 +198,10 @@ def test_sigint_exits_cleanly(planner):
 
 
 def test_unknown_behavior_is_an_error_diagnostic_and_the_node_stays_up(tmp_path):
-    """behavior:=no_such_flip: ERROR on /diagnostics naming the valid behaviors, logged; no
-    targets; the process keeps running (a re-plan fails the same way) and exits 0 on SIGINT."""
+    """behavior:=no_such_flip: ERROR on /diagnostics naming the valid behaviors, logged.
+
+    No targets; the process keeps running (a re-plan fails the same way) and exits 0 on SIGINT.
+    """
     from diagnostic_msgs.msg import DiagnosticStatus
     domain = next_domain()
     procs = Processes(domain, tmp_path)

@@ -113,8 +113,11 @@ def test_malformed_commands_are_rejected_counted_and_never_applied(hardware):
 
 
 def test_timeout_falls_back_to_safe_command_and_resumes(hardware):
-    """A missing command: warning logged, safe command within one tick, WARN on /diagnostics,
-    controller commands resume on the next valid command."""
+    """A missing command.
+
+    Warning logged, safe command within one tick, WARN on /diagnostics, controller commands resume
+    on the next valid command.
+    """
     probe, proc = hardware
     answer(probe, effort_of=lambda m: np.full(len(m.name), 0.05), ticks=2)
     stalled = probe.latest('joints')
@@ -136,8 +139,11 @@ def test_timeout_falls_back_to_safe_command_and_resumes(hardware):
 
 
 def test_free_running_loop_counts_deadlines_and_falls_back_on_stale_commands(tmp_path):
-    """Free-running at 100 Hz: ticks at the rate with deadline accounting; the controller's
-    commands apply while fresh and the safe command follows within 3 ticks when they stop."""
+    """Free-running at 100 Hz: ticks at the rate with deadline accounting.
+
+    The controller's commands apply while fresh and the safe command follows within 3 ticks when
+    they stop.
+    """
     import time
 
     from diagnostic_msgs.msg import DiagnosticArray
@@ -189,8 +195,10 @@ def test_free_running_loop_counts_deadlines_and_falls_back_on_stale_commands(tmp
 
 
 def _failed_start(tmp_path, *parameters):
-    """Log of a hardware_interface started with `parameters` (name:=value), which must exit
-    non-zero (a launcher then takes the graph down)."""
+    """Log of a hardware_interface started with `parameters` (name:=value).
+
+    Which must exit non-zero (a launcher then takes the graph down).
+    """
     procs = Processes(next_domain(), tmp_path)
     try:
         proc = procs.node('hardware_interface', *[a for p in parameters for a in ('-p', p)])
@@ -201,24 +209,30 @@ def _failed_start(tmp_path, *parameters):
 
 
 def test_dynamixel_backend_without_a_bus_fails_configure_with_a_clear_error(tmp_path):
-    """backend dynamixel on a port that does not exist: configure fails, the error names the
-    port, and the process exits non-zero."""
+    """backend dynamixel on a port that does not exist.
+
+    Configure fails, the error names the port, and the process exits non-zero.
+    """
     text = _failed_start(tmp_path, 'backend:=dynamixel',
                          'port:=/dev/rotation_control_no_such_port')
     assert 'configure failed' in text and '/dev/rotation_control_no_such_port' in text
 
 
 def test_unknown_operating_mode_is_refused_naming_the_valid_ones(tmp_path):
-    """`operating_mode:=position` (not a mode the driver runs): the node refuses to start and
-    names the valid modes, before any port is opened."""
+    """`operating_mode:=position` (not a mode the driver runs).
+
+    The node refuses to start and names the valid modes, before any port is opened.
+    """
     text = _failed_start(tmp_path, 'backend:=dynamixel', 'operating_mode:=position')
     assert "operating_mode 'position'" in text, text[-2000:]
     assert 'current, current_based_position' in text
 
 
 def test_integer_for_a_float_parameter_is_taken_as_a_float(tmp_path):
-    """`-p control_rate:=50` (an integer where the default is 50.0) starts the nodes: the
-    hardware ticks at 50 Hz, and estimator and supervisor given integers run the tick."""
+    """`-p control_rate:=50` (an integer where the default is 50.0) starts the nodes.
+
+    The hardware ticks at 50 Hz, and estimator and supervisor given integers run the tick.
+    """
     from sensor_msgs.msg import JointState
     from std_msgs.msg import String
 
@@ -248,8 +262,11 @@ def test_integer_for_a_float_parameter_is_taken_as_a_float(tmp_path):
 
 
 def test_parameters_take_integers_for_floats_and_refuse_other_types():
-    """Parameters: an integer override of a float parameter reads as a float, and so does an
-    integer set later; a string or a bool is refused; other parameters keep their type."""
+    """Parameters.
+
+    An integer override of a float parameter reads as a float, and so does an integer set later; a
+    string or a bool is refused; other parameters keep their type.
+    """
     import rclpy
     from rclpy.context import Context
     from rclpy.parameter import Parameter

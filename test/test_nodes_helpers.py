@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The nodes' pure helpers, without rclpy.init: commands, stamp matching, conversions, the
-estimator, the shm cleaner."""
+"""The nodes' pure helpers, without rclpy.init.
+
+Commands, stamp matching, conversions, the estimator, the shm cleaner.
+"""
 import fcntl
 import math
 import os
@@ -123,10 +125,12 @@ def test_leg_imu_estimator_recovers_a_standing_base(robot):
 
 
 def test_leg_imu_estimator_does_not_jump_when_another_corner_of_the_foot_is_lowest(robot):
-    """Standing flat, a tiny ankle roll back and forth makes one edge of the foot the lowest,
-    then the other: the foot rocks, the base barely moves. The estimate must follow that (the
-    lowest point that rests on the ground changed, so it is re-anchored), not jump by the
-    foot's width (the graph test saw 7 cm for one tick when the anchor was the geometry)."""
+    """Standing flat, a tiny ankle roll back and forth makes one edge of the foot the lowest.
+
+    Then the other: the foot rocks, the base barely moves. The estimate must follow that (the
+    lowest point that rests on the ground changed, so it is re-anchored), not jump by the foot's
+    width (the graph test saw 7 cm for one tick when the anchor was the geometry).
+    """
     from rotation_control.estimation import LegImuEstimator
     q = robot.standing_configuration('stand')
     ankle = robot.joint_index('l_ankle_roll')
@@ -190,8 +194,10 @@ def test_shm_cleaner_removes_only_unheld_new_files(tmp_path):
 
 
 def test_touching_set_is_that_of_each_geometry_lowest_point(robot):
-    """The supervisor's touching test for behaviors without a QP (all corners at once) names
-    the same geometry as ContactGeometry.lowest_point, pose by pose."""
+    """The supervisor's touching test for behaviors without a QP.
+
+    (all corners at once) names the same geometry as ContactGeometry.lowest_point, pose by pose.
+    """
     import pinocchio as pin
 
     from rotation_control.behaviors import make_behavior
@@ -213,9 +219,11 @@ def test_touching_set_is_that_of_each_geometry_lowest_point(robot):
 
 
 def test_a_shared_step_gives_the_one_process_torques_and_reuses_only_its_own_tick(robot):
-    """Supervisor then controller on one shared BehaviorStep (composition): the second pass
-    starts from the first pass of the same tick, and the torques are exactly those of the
-    one-process controller; a command for other inputs computes afresh."""
+    """Supervisor then controller on one shared BehaviorStep (composition).
+
+    The second pass starts from the first pass of the same tick, and the torques are exactly those
+    of the one-process controller; a command for other inputs computes afresh.
+    """
     from rotation_control.behaviors import make_behavior
     from rotation_control.indices import centroidal_state
     from rotation_control.nodes.behavior_steps import BehaviorStep
@@ -245,9 +253,11 @@ def test_a_shared_step_gives_the_one_process_torques_and_reuses_only_its_own_tic
 
 
 def test_sim_plant_imu_from_the_base_velocity_before_each_step(robot):
-    """SimPlant's specific force is (R v_now - R v_before_step) / dt - g in the base frame, the
-    velocity before the step taken from the reading when there was one, else from the
-    simulator, and the contact forces are left out only when asked."""
+    """SimPlant's specific force is (R v_now - R v_before_step) / dt - g in the base frame.
+
+    The velocity before the step taken from the reading when there was one, else from the
+    simulator, and the contact forces are left out only when asked.
+    """
     from rotation_control.behaviors import make_behavior
     from rotation_control.nodes.plants import SimPlant
     from rotation_control.sim import make_backend

@@ -1,7 +1,10 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The spin loop of composed nodes: in-process hand-over where nothing outside listens, DDS
-otherwise. Nodes in this test process on real DDS (loopback, a domain of its own)."""
+"""The spin loop of composed nodes.
+
+In-process hand-over where nothing outside listens, DDS otherwise. Nodes in this test process on
+real DDS (loopback, a domain of its own).
+"""
 import time
 
 import pytest
@@ -34,8 +37,11 @@ def _nodes(context):
 
 
 def test_in_process_hand_over_keeps_order_and_depth(context):
-    """Published before the loop spins: the subscription gets the last `depth` (10) messages,
-    in order, the very objects published, once each (no DDS copy)."""
+    """Published before the loop spins.
+
+    The subscription gets the last `depth` (10) messages, in order, the very objects published,
+    once each (no DDS copy).
+    """
     from std_msgs.msg import String
 
     from rotation_control.nodes.runtime import SubscriptionLoop
@@ -53,8 +59,10 @@ def test_in_process_hand_over_keeps_order_and_depth(context):
 
 
 def test_a_subscriber_elsewhere_gets_every_message_through_dds(context):
-    """With a subscriber in another context (another participant) the messages go through
-    DDS: both subscriptions get each one exactly once."""
+    """With a subscriber in another context (another participant) the messages go through DDS.
+
+    Both subscriptions get each one exactly once.
+    """
     import rclpy
     from rclpy.context import Context
     from std_msgs.msg import String
@@ -88,9 +96,12 @@ def test_a_subscriber_elsewhere_gets_every_message_through_dds(context):
 
 
 def test_stall_watch_prints_where_the_loop_is_held_up(capsys):
-    """StallWatch: a pass longer than the threshold is reported once with the spinning thread's
-    stack (here this test's own function), then its length when the loop comes round; a loop
-    that keeps coming round is never reported; a threshold that is not a number turns it off."""
+    """StallWatch.
+
+    A pass longer than the threshold is reported once with the spinning thread's stack (here this
+    test's own function), then its length when the loop comes round; a loop that keeps coming round
+    is never reported; a threshold that is not a number turns it off.
+    """
     import os
     import time
 

@@ -1,8 +1,10 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The perturbation spec (issue 17): parsing and one-paragraph refusals, seeds, and the same
-perturbation applied by both simulators (real MuJoCo and our LCP simulator), cross-checked
-against each other and against pinocchio."""
+"""The perturbation spec (issue 17).
+
+Parsing and one-paragraph refusals, seeds, and the same perturbation applied by both simulators
+(real MuJoCo and our LCP simulator), cross-checked against each other and against pinocchio.
+"""
 import json
 import subprocess
 import sys
@@ -119,10 +121,13 @@ def _airborne(robot, height=1.0):
 
 @pytest.mark.parametrize('sim', SIMS)
 def test_a_push_changes_the_momentum_by_its_impulse_in_its_control_period(robot, sim):
-    """In flight (no contact) with zero torques the horizontal linear momentum is constant
+    """A push changes the flight's horizontal linear momentum by its impulse.
+
+    In flight (no contact) with zero torques the horizontal linear momentum is constant
     except in the period containing the push's time, where it jumps by the impulse (to 1e-4 N s
     in MuJoCo, whose implicit joint damping does not conserve momentum exactly once the push
-    sets the joints moving; to 1e-9 in our simulator, which restores it in flight)."""
+    sets the joints moving; to 1e-9 in our simulator, which restores it in flight).
+    """
     impulse = np.array([0.3, -0.2, 0.0])
     h = 1 / 60
     spec = {'pushes': [{'time': 5.5 * h, 'link': 'torso', 'impulse': impulse.tolist()}]}
@@ -160,9 +165,11 @@ def test_initial_offsets_noise_and_seating_on_the_heightfield(robot, sim):
 
 
 def test_both_simulators_see_the_same_heightfield(robot):
-    """MuJoCo's height field (placed at its lowest point, elevations >= 0) against our
-    bilinear surface: rays cast down in MuJoCo hit the same heights at the grid's nodes, and
-    the heights span +-amplitude about z = 0."""
+    """MuJoCo's height field against our bilinear surface.
+
+    MuJoCo's is placed at its lowest point, elevations >= 0. Rays cast down in MuJoCo hit the same
+    heights at the grid's nodes, and the heights span +-amplitude about z = 0.
+    """
     terrain = random_heightfield(0.005, 0.2, seed=3, half_size=(0.5, 0.4))
     field_ = terrain.items[1]
     assert abs(np.abs(field_.heights).max() - 0.005) < 1e-12 and field_.heights.min() < -0.004
@@ -195,9 +202,11 @@ def test_friction_scales_the_plants_coefficient_only(robot, sim):
 
 def test_masses_and_inertias_scale_alike_in_both_plants_and_not_in_the_controller(
         tiny_robot_files):
-    """A robot unlike the humanoid: each link's mass and inertia tensor times its factor in the
-    LCP plant (pinocchio) and in MuJoCo, whose total mass and CM agree; the nominal model keeps
-    its masses."""
+    """A robot unlike the humanoid.
+
+    Each link's mass and inertia tensor times its factor in the LCP plant (pinocchio) and in
+    MuJoCo, whose total mass and CM agree; the nominal model keeps its masses.
+    """
     _, config = tiny_robot_files
     config['poses']['stand'] = {}   # LcpBackend starts from a pose named stand
     robot = RobotModel.from_config(config)

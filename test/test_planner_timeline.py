@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The plan sampled at any time (what the flight_planner node publishes), and the robot's
-Eq. 11 landing foot targets."""
+"""The plan sampled at any time (what the flight_planner node publishes).
+
+And the robot's Eq. 11 landing foot targets.
+"""
 import numpy as np
 import pytest
 
@@ -40,8 +42,11 @@ def test_samples_at_the_knots_are_the_plan(planned):
 
 
 def test_samples_between_knots_are_continuous_and_turn_once(planned):
-    """Fine sampling: CM and velocity continuous (no jump at stage boundaries beyond the plan's
-    feasibility), R_phi turns one full revolution backwards in step with Eq. 1's excursion."""
+    """Fine sampling.
+
+    CM and velocity continuous (no jump at stage boundaries beyond the plan's feasibility), R_phi
+    turns one full revolution backwards in step with Eq. 1's excursion.
+    """
     _, _, timeline = planned
     t = np.linspace(0, timeline.duration, 2001)
     samples = [timeline.sample(tk) for tk in t]

@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The sim_roll graph with ``record:=`` and ``view:=true``: its recording read back by rosbags,
-and a Foxglove WebSocket client on the live view while the graph runs; ``run --view`` too.
+"""The sim_roll graph with ``record:=`` and ``view:=true``.
+
+Its recording read back by rosbags, and a Foxglove WebSocket client on the live view while the
+graph runs; ``run --view`` too.
 
 Real processes on real DDS (loopback, a domain of their own), the live view on localhost.
 """
@@ -31,7 +33,8 @@ def test_sim_roll_records_and_serves_a_live_view(tmp_path):
     try:
         launch = procs.start('launch', [
             sys.executable, '-m', 'rotation_control.cli', 'launch', 'sim_roll', 'composed:=true',
-            'flight_planner:=true', f'record:={mcap}', 'view:=true', f'view_port:={port}', f'stats_path:={stats}'])
+            'flight_planner:=true', f'record:={mcap}', 'view:=true', f'view_port:={port}',
+            f'stats_path:={stats}'])
         wait_for(lambda: 'live view: ws://' in log_text(launch), STARTUP, what='the live view')
         channels, got = receive_topic(port, '/joint_states', STARTUP)
         assert launch.poll() is None, log_text(launch)[-3000:]

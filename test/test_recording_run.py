@@ -76,7 +76,8 @@ def test_forward_roll_recording_counts_and_rates_match_ticks(roll):
             ticks = np.flatnonzero(touching[:, k])
             f = np.array([[m.wrench.force.x, m.wrench.force.y, m.wrench.force.z] for _, m in msgs])
             np.testing.assert_allclose(f, log['contact_forces'][ticks, k], rtol=0, atol=1e-9)
-    arrows = [sum(1 for mk in m.markers if mk.type == 0 and mk.action == 0) for _, m in messages['/contact_markers']]
+    arrows = [sum(1 for mk in m.markers if mk.type == 0 and mk.action == 0)
+              for _, m in messages['/contact_markers']]
     np.testing.assert_array_equal(arrows, touching.sum(axis=1))
     assert len(messages['/diagnostics']) == int(np.ceil(DURATION))   # one per simulated second
     assert len(messages['/tf_static']) == 1

@@ -77,8 +77,11 @@ def test_unknown_pose_lists_poses(robot):
 
 
 def test_link_transforms_place_every_link_where_mujoco_does(robot):
-    """/tf's parent -> child transforms, chained from odom -> root link, against MuJoCo's own
-    body poses (its forward kinematics of the same URDF) at random configurations."""
+    """/tf's parent -> child transforms, chained from odom -> root link.
+
+    Against MuJoCo's own body poses (its forward kinematics of the same URDF) at random
+    configurations.
+    """
     import mujoco
     import pinocchio as pin
 

@@ -12,8 +12,10 @@ from rotation_control.resources import robot_config_path, robot_names, share_dir
 
 
 def test_robot_names_are_the_robot_configs():
-    """`humanoid` (RC-1) and `hc1` (HC-1) are names; a name, a config file name and a path
-    give the same file."""
+    """`humanoid` (RC-1) and `hc1` (HC-1) are names.
+
+    A name, a config file name and a path give the same file.
+    """
     assert {'humanoid', 'hc1'} <= set(robot_names())
     assert 'wbc' not in robot_names() and 'hc1_body' not in robot_names()
     path = share_dir() / 'config' / 'hc1.yaml'
@@ -33,8 +35,10 @@ def test_an_unknown_robot_is_a_one_paragraph_error_before_any_work(argv, capsys)
 
 
 def test_per_robot_controller_settings_and_size_normalised_zero_work_weight():
-    """RC-1 keeps the paper's W_v = 1000 and its servo gains from its own config; HC-1 gets
-    W_v scaled by (m l)^2 and its pose gains from a natural frequency and damping ratio."""
+    """RC-1 keeps the paper's W_v = 1000 and its servo gains from its own config.
+
+    HC-1 gets W_v scaled by (m l)^2 and its pose gains from a natural frequency and damping ratio.
+    """
     rc1, hc1 = RobotModel.load('humanoid'), RobotModel.load('hc1')
     c1, c2 = load_config(robot=rc1), load_config(robot=hc1)
     assert zero_work_weight(rc1, c1['zero_work']) == pytest.approx(1000.0, rel=1e-12)
@@ -51,8 +55,10 @@ def test_per_robot_controller_settings_and_size_normalised_zero_work_weight():
 
 
 def test_armature_and_damping_per_joint_from_the_robot_config(tiny_robot_files):
-    """Exact names beat patterns, patterns beat `default`; both reach pinocchio's model;
-    a pattern matching no joint is a clear error."""
+    """Exact names beat patterns, patterns beat `default`; both reach pinocchio's model.
+
+    A pattern matching no joint is a clear error.
+    """
     _, config = tiny_robot_files
     config['armature'] = {'default': 0.01, 'hin*': 0.02}
     config['damping'] = {'default': 0.3, 'h*': 0.4, 'hinge': 0.5}

@@ -106,8 +106,10 @@ class _Failing:
 
 @pytest.mark.parametrize('where', ['controller', 'simulator'])
 def test_exception_in_the_loop_leaves_a_valid_log(where, tmp_path):
-    """An exception in the behavior's command or the simulator's step at tick 10: the run
-    raises it, and the log holds the 9 ticks done with end_reason naming the error."""
+    """An exception in the behavior's command or the simulator's step at tick 10.
+
+    The run raises it, and the log holds the 9 ticks done with end_reason naming the error.
+    """
     from rotation_control.behaviors import make_behavior
     from rotation_control.model import RobotModel
     from rotation_control.runner import Runner

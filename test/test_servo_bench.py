@@ -1,7 +1,10 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""Bus timing: packet sizes against the e-Manual, computed wire time, the paced emulator, the
-`bench bus` and `servo-emulator` commands."""
+"""Bus timing.
+
+Packet sizes against the e-Manual, computed wire time, the paced emulator, the `bench bus` and
+`servo-emulator` commands.
+"""
 import argparse
 
 import pytest

@@ -97,8 +97,10 @@ def test_flat_foot_twist_matches_the_change_of_pose(robot):
 
 
 def test_flat_foot_support_moves_to_the_foot_left_on_the_ground(robot):
-    """Lift the support foot (bend its knee): the other foot becomes the support, and the
-    estimate of the base does not jump at the switch."""
+    """Lift the support foot (bend its knee).
+
+    The other foot becomes the support, and the estimate of the base does not jump at the switch.
+    """
     from rotation_control.estimation import FlatFootEstimator
     q0 = robot.standing_configuration('stand')
     est = FlatFootEstimator(robot)
@@ -118,8 +120,10 @@ def test_flat_foot_support_moves_to_the_foot_left_on_the_ground(robot):
 
 # -- the bring-up through the graph ---------------------------------------------------------------
 def _topics():
-    """What the probe listens to: the 1 Hz diagnostics and /odom (kept light: the probe shares
-    the two cores with the graph)."""
+    """What the probe listens to.
+
+    The 1 Hz diagnostics and /odom (kept light: the probe shares the two cores with the graph).
+    """
     from diagnostic_msgs.msg import DiagnosticArray
     from nav_msgs.msg import Odometry
 
@@ -128,13 +132,15 @@ def _topics():
             'odom': (Odometry, '/odom', qos.STATE)}
 
 
-
 @pytest.fixture(scope='module', params=['current', 'current_based_position'])
 def bringup(request, tmp_path_factory):
-    """Run the whole bring-up once per operating mode of the servos: emulator, graph, HOLD s of
-    standing, SIGINT. Returns what the tests assert on. In current mode the servos apply the
-    controller's torques; in current-based position mode their own loop (emulated at every
-    MuJoCo substep) follows the controller's torque-consistent targets with its gains."""
+    """Run the whole bring-up once per operating mode of the servos.
+
+    Emulator, graph, HOLD s of standing, SIGINT. Returns what the tests assert on. In current mode
+    the servos apply the controller's torques; in current-based position mode their own loop
+    (emulated at every MuJoCo substep) follows the controller's torque-consistent targets with its
+    gains.
+    """
     mode = request.param
     tmp = tmp_path_factory.mktemp(f'servo_bringup_{mode}')
     link, sim_stats, hw_stats = tmp / 'ttyDXL', tmp / 'emulator.jsonl', tmp / 'hardware.json'
@@ -199,9 +205,11 @@ def _controlled(sim):
 
 
 def test_torque_comes_on_from_the_present_pose(bringup, robot):
-    """Torque on with goal current 0 at the pose the robot stands in; the first command written
-    is the controller's for that pose (no jump: joints within 0.01 rad of it, torques those that
-    hold the robot up later)."""
+    """Torque on with goal current 0 at the pose the robot stands in.
+
+    The first command written is the controller's for that pose (no jump: joints within 0.01 rad of
+    it, torques those that hold the robot up later).
+    """
     sim = bringup['sim']
     q_pose = robot.pose('stand')
     np.testing.assert_allclose(sim[0]['q'], q_pose, atol=1e-6)    # before any bus write
@@ -227,8 +235,11 @@ def test_torque_comes_on_from_the_present_pose(bringup, robot):
 
 
 def test_the_humanoid_stays_standing(bringup):
-    """For HOLD s of simulated time: CM height within 5 % of the start, only the feet touch the
-    ground, the base stays upright and over its start."""
+    """For HOLD s of simulated time.
+
+    CM height within 5 % of the start, only the feet touch the ground, the base stays upright and
+    over its start.
+    """
     sim = bringup['sim']
     k = _controlled(sim)
     run = sim[k:]
@@ -264,8 +275,10 @@ def test_estimator_without_imu_follows_the_simulated_base(bringup):
 
 
 def test_loop_rate_fallbacks_and_diagnostics_ok(bringup):
-    """The bus loop runs at RATE with controller commands on nearly every tick; /diagnostics
-    reports OK with the driver active and no bus faults."""
+    """The bus loop runs at RATE with controller commands on nearly every tick.
+
+    /diagnostics reports OK with the driver active and no bus faults.
+    """
     from diagnostic_msgs.msg import DiagnosticStatus
     hw = bringup['hardware']
     run = bringup['sim'][_controlled(bringup['sim']):-1]
@@ -290,9 +303,12 @@ def test_loop_rate_fallbacks_and_diagnostics_ok(bringup):
 
 
 def test_position_loops_got_the_controllers_gains(bringup):
-    """Current-based position mode: the hardware node took the controller's latched gains once
-    and the driver wrote them to the servos' gain registers once; in current mode the driver
-    writes none (the gains are still received, and unused)."""
+    """Current-based position mode.
+
+    The hardware node took the controller's latched gains once and the driver wrote them to the
+    servos' gain registers once; in current mode the driver writes none (the gains are still
+    received, and unused).
+    """
     hw = bringup['hardware']
     driver = json.loads(diagnostics_values(bringup['diag'])['driver'])
     assert hw.get('gains_received') == 1

@@ -172,8 +172,10 @@ def test_tick_reads_joints_and_writes_currents(emu, driver):
 
 
 def test_mixed_modes_come_on_holding_without_current(emu):
-    """Torque on with some joints in current-based position mode and the others in current
-    mode: the position joints hold their present angle, the current-mode ones get 0 current."""
+    """Torque on with some joints in current-based position mode and the others in current mode.
+
+    The position joints hold their present angle, the current-mode ones get 0 current.
+    """
     joints = tuple(dataclasses.replace(j, mode=OperatingMode.CURRENT_BASED_POSITION)
                    if j.name.startswith('l_') else j for j in BASE.joints)
     d = ServoDriver(dataclasses.replace(bus_config(emu.path), joints=joints))
@@ -188,8 +190,11 @@ def test_mixed_modes_come_on_holding_without_current(emu):
 
 
 def test_current_based_position_command(emu):
-    """In current-based position mode the goal angle is written, with the current of the stall
-    torque as the loop's limit (the loop makes the torque); without gains, none are written."""
+    """In current-based position mode the goal angle is written.
+
+    With the current of the stall torque as the loop's limit (the loop makes the torque); without
+    gains, none are written.
+    """
     d = ServoDriver(bus_config(emu.path, mode=OperatingMode.CURRENT_BASED_POSITION))
     d.configure()
     d.activate()
@@ -205,9 +210,11 @@ def test_current_based_position_command(emu):
 
 
 def test_position_loop_gains_are_written_once_and_lead_the_goal(emu):
-    """Stiffness and damping become Position P and D Gain (I = 0) in one Sync Write, repeated
-    only when they change; the goal angle is q + kd v / kp, since the servo's loop has no rate
-    input; the emulated loop then makes kp (q_goal - q) - kd dq/dt."""
+    """Stiffness and damping become Position P and D Gain (I = 0) in one Sync Write.
+
+    Repeated only when they change; the goal angle is q + kd v / kp, since the servo's loop has no
+    rate input; the emulated loop then makes kp (q_goal - q) - kd dq/dt.
+    """
     d = ServoDriver(bus_config(emu.path, mode=OperatingMode.CURRENT_BASED_POSITION))
     d.configure()
     d.activate()
@@ -294,8 +301,10 @@ def test_corrupt_reply_is_retried_within_the_tick(emu, driver):
 
 
 def test_diagnostics_level_follows_recent_faults(emu):
-    """Retried transfers are counted and warn only above `warn_retries` within `warn_window`; a
-    failed tick warns for `warn_window`; then the level is OK again, the counters kept."""
+    """Retried transfers are counted and warn only above `warn_retries` within `warn_window`.
+
+    A failed tick warns for `warn_window`; then the level is OK again, the counters kept.
+    """
     now = [100.0]
     d = ServoDriver(bus_config(emu.path, warn_window=5.0, warn_retries=2), clock=lambda: now[0])
     d.configure()
@@ -325,8 +334,10 @@ def test_diagnostics_level_follows_recent_faults(emu):
 
 
 def test_missing_replies_safe_state_then_recovery(emu, driver):
-    """Replies stop: after `fault_ticks` failed ticks torque goes off while ticks go on; when
-    replies come back the driver brings torque back from the present positions."""
+    """Replies stop: after `fault_ticks` failed ticks torque goes off while ticks go on.
+
+    When replies come back the driver brings torque back from the present positions.
+    """
     emu.call('bus', 'drop_replies', 8)
     results = run(driver, 4)
     assert [r.reading is None for r in results] == [True] * 4
@@ -368,8 +379,10 @@ def test_persistent_hardware_error_keeps_the_safe_state(emu, driver):
 
 
 def test_port_lost_and_back(emu, driver):
-    """Unplugged adapter: ticks keep returning, counted as port_lost; plugged back: reconnect,
-    torque off (the pending safe state), then back up."""
+    """Unplugged adapter: ticks keep returning, counted as port_lost; plugged back.
+
+    Reconnect, torque off (the pending safe state), then back up.
+    """
     run(driver, 1)
     emu.call('link', 'vanish')
     results = run(driver, 5)
@@ -422,8 +435,10 @@ def test_lifecycle_order_and_status(emu):
 
 @pytest.mark.parametrize('physics, timeout, ticks', [('mujoco', 0.05, 40)])
 def test_simulator_physics_behind_the_emulator(tmp_path, physics, timeout, ticks):
-    """With --physics the servos' torques move the simulated humanoid: with zero torque it sags
-    under gravity and the driver reads the motion through the bus."""
+    """With --physics the servos' torques move the simulated humanoid.
+
+    With zero torque it sags under gravity and the driver reads the motion through the bus.
+    """
     with EmulatorProcess('servos.yaml', tmp_path / 'ttyDXL', physics=physics) as emu:
         d = ServoDriver(bus_config(emu.path, timeout=timeout))
         d.configure()

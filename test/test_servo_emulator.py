@@ -196,8 +196,11 @@ def test_port_vanishes_and_returns(fresh):
 
 
 def test_custom_baud_rate_on_pty(fresh):
-    """4.5 Mbps is outside the SDK's list; our Port sets it through pyserial, and only servos
-    configured for 4.5 Mbps (Baud Rate 7) hear the line."""
+    """4.5 Mbps is outside the SDK's list.
+
+    Our Port sets it through pyserial, and only servos configured for 4.5 Mbps (Baud Rate 7) hear
+    the line.
+    """
     emu, _, _ = fresh
     assert not sdk.PortHandler(emu.path).setBaudRate(4_500_000)
     port = Port(emu.path, timeout_ms=20)
@@ -250,8 +253,11 @@ def test_old_firmware_ignores_fast_sync_read(tmp_path):
 
 @pytest.mark.parametrize('inherited', ['ignored', 'blocked'])
 def test_sigint_stops_the_emulator_whatever_its_parent_left(tmp_path, inherited):
-    """A child inherits ignored and blocked signals: an emulator started with SIGINT so used to
-    hang at the end of the bring-up test. It stops on SIGINT either way."""
+    """A child inherits ignored and blocked signals.
+
+    An emulator started with SIGINT so used to hang at the end of the bring-up test. It stops on
+    SIGINT either way.
+    """
     import signal
     import subprocess
     import sys

@@ -103,8 +103,11 @@ def _check_reply(reply):
 
 @pytest.mark.parametrize('seed', SEEDS)
 def test_random_and_mutated_packets_never_crash_the_emulator_and_replies_are_valid(seed):
-    """PACKETS packets per seed through the parser and the emulated bus: no exception, every
-    reply valid, and corrupt requests counted by the parser instead of reaching the bus."""
+    """PACKETS packets per seed through the parser and the emulated bus.
+
+    No exception, every reply valid, and corrupt requests counted by the parser instead of reaching
+    the bus.
+    """
     rng = random.Random(seed)
     bus = ServoBus.from_config(load_bus_config('servos.yaml'))
     bus_ids = sorted(bus.servos)
@@ -136,8 +139,11 @@ def test_random_and_mutated_packets_never_crash_the_emulator_and_replies_are_val
 
 @pytest.mark.parametrize('seed', SEEDS)
 def test_mutated_status_packets_decode_or_raise_packet_error(seed):
-    """The driver's side: a mutated status packet either decodes to a status packet with the
-    CRC it carries, or raises PacketError; nothing else."""
+    """The driver's side.
+
+    A mutated status packet either decodes to a status packet with the CRC it carries, or raises
+    PacketError; nothing else.
+    """
     rng = random.Random(100 + seed)
     decoded = refused = 0
     for _ in range(PACKETS):

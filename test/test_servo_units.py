@@ -108,8 +108,10 @@ def test_bus_config_overrides_port_and_baud():
 
 @pytest.mark.parametrize('model', [XM430, XM540], ids=lambda m: m.name)
 def test_gain_registers_round_trip_stiffness_and_damping(model):
-    """kp [N·m/rad] and kd [N·m·s/rad] to Position P/D Gain and back, within one count; the
-    default P Gain of 800 is about 20-26 N·m/rad."""
+    """kp [N·m/rad] and kd [N·m·s/rad] to Position P/D Gain and back, within one count.
+
+    The default P Gain of 800 is about 20-26 N·m/rad.
+    """
     for kp in (1.0, 25.0, 120.0):
         gain = units.stiffness_to_p_gain(kp, model)
         step = units.p_gain_to_stiffness(1, model)
@@ -122,8 +124,10 @@ def test_gain_registers_round_trip_stiffness_and_damping(model):
 
 
 def test_emulated_position_loop_is_kp_error_minus_kd_rate():
-    """The emulator's current-based position loop, registers set from (kp, kd), gives
-    kp (q_goal - q) - kd v in joint units, mirrored joints included, clipped to Goal Current."""
+    """The emulator's current-based position loop, registers set from (kp, kd).
+
+    Gives kp (q_goal - q) - kd v in joint units, mirrored joints included, clipped to Goal Current.
+    """
     from rotation_control.servo.emulator import ServoBus
     bus = ServoBus.from_config(load_bus_config())
     kp, kd, q_goal = 35.0, 0.25, 0.3

@@ -1,8 +1,10 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""`rotation-control sweep` (issue 17) on a real Dask LocalCluster of 2 worker processes: every
-run log, the summary and the PNG are written, each trial's seeds are the base seed plus its index,
-and a trial repeats exactly as a plain `run` with the spec recorded in its log."""
+"""`rotation-control sweep` (issue 17) on a real Dask LocalCluster of 2 worker processes.
+
+Every run log, the summary and the PNG are written, each trial's seeds are the base seed plus its
+index, and a trial repeats exactly as a plain `run` with the spec recorded in its log.
+"""
 import json
 import subprocess
 import sys
@@ -76,8 +78,11 @@ def test_a_trial_repeats_as_a_plain_run_with_its_recorded_spec(sweep, tmp_path):
 
 
 def test_an_existing_scheduler_runs_the_trials(tmp_path):
-    """--scheduler: the trials go to the workers of a running scheduler (here a LocalCluster
-    of 2 processes started by the test) and come back to this process's output folder."""
+    """--scheduler.
+
+    The trials go to the workers of a running scheduler (here a LocalCluster of 2 processes started
+    by the test) and come back to this process's output folder.
+    """
     import os
     os.environ.setdefault('MUJOCO_GL', 'egl')
     from distributed import LocalCluster
@@ -89,7 +94,7 @@ def test_an_existing_scheduler_runs_the_trials(tmp_path):
                             scheduler=cluster.scheduler_address, duration=0.2, progress=False)
     assert summary['cluster'] == cluster.scheduler_address
     assert sorted(p.name for p in (tmp_path / 'trials').iterdir()) == ['trial_000.npz',
-                                                                      'trial_001.npz']
+                                                                       'trial_001.npz']
     assert (tmp_path / 'summary.png').is_file()
 
 

@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""Left/right joint symmetry (not in the paper): mirrored joint pairs, their signs, the objective's
-rows, and that weight 0 leaves it out."""
+"""Left/right joint symmetry (not in the paper).
+
+Mirrored joint pairs, their signs, the objective's rows, and that weight 0 leaves it out.
+"""
 import numpy as np
 import pinocchio as pin
 
@@ -12,8 +14,11 @@ from rotation_control.control.wbc_controller import WholeBodyController, load_co
 
 
 def mirrored_configuration(robot, rng):
-    """A random configuration whose right side is the mirror image of its left: unpaired joints
-    (waist, neck) on the sagittal plane's own terms (pitch free, yaw zero), base upright."""
+    """A random configuration whose right side is the mirror image of its left.
+
+    Unpaired joints (waist, neck) on the sagittal plane's own terms (pitch free, yaw zero), base
+    upright.
+    """
     il, ir, s = mirror_pairs(robot)
     theta = rng.uniform(robot.lower, robot.upper) * 0.5
     for i, j, sign in zip(il, ir, s):
@@ -34,8 +39,11 @@ def test_pairs_are_every_l_r_joint_with_pitch_positive_and_roll_yaw_negative(rob
 
 
 def test_a_mirrored_configuration_has_zero_differences_and_is_a_mirror_image(robot):
-    """The signs are the geometry's: with theta_r = s theta_l every right body is the mirror image
-    of its left twin (position reflected in y), and d = 0."""
+    """The signs are the geometry's.
+
+    With theta_r = s theta_l every right body is the mirror image of its left twin (position
+    reflected in y), and d = 0.
+    """
     rng = np.random.default_rng(7)
     model, data = robot.model, robot.model.createData()
     pairs = mirror_pairs(robot)
@@ -100,8 +108,11 @@ def test_rows_vanish_on_a_mirror_symmetric_state_and_feed_back_an_asymmetric_one
 
 
 def test_compiled_rows_match_the_numpy_pair_differences(robot):
-    """On an arbitrary (asymmetric) state the compiled rows are I_p (-kp d - kd d_dot) with d
-    and d_dot from pair_differences, and A holds +I_p, -s I_p on each pair's columns."""
+    """On an arbitrary (asymmetric) state the compiled rows are I_p.
+
+    (-kp d - kd d_dot) with d and d_dot from pair_differences, and A holds +I_p, -s I_p on each
+    pair's columns.
+    """
     rng = np.random.default_rng(9)
     q = robot.standing_configuration()
     q[7:] = rng.uniform(robot.lower, robot.upper)
@@ -126,8 +137,11 @@ def test_compiled_rows_match_the_numpy_pair_differences(robot):
 
 
 def test_weight_zero_leaves_the_objective_out(robot):
-    """The default (config/wbc.yaml) keeps the paper's objectives only; a positive weight adds
-    the objective, whose rows on the accelerations the compiled assembly takes as well."""
+    """The default (config/wbc.yaml) keeps the paper's objectives only.
+
+    A positive weight adds the objective, whose rows on the accelerations the compiled assembly
+    takes as well.
+    """
     off = WholeBodyController(robot, load_config())
     assert not any(isinstance(o, SymmetryObjective) for o in off.objectives)
     assert off.assembler.compiled

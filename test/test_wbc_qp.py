@@ -63,10 +63,12 @@ def test_a_second_solver_finds_the_same_optimum(roll_qps):
 
 
 def test_daqp_in_the_loop_finds_proxqps_optimum(roll_qps):
-    """DAQP as the controller's solver (``solver: daqp``): warm-started from the previous active
-    set tick after tick, on the torque-free QPs ProxQP solved on the roll, it finds the same
-    optimum (objective and torques) within the constraints, and the warm start saves
-    active-set iterations."""
+    """DAQP as the controller's solver (``solver: daqp``).
+
+    Warm-started from the previous active set tick after tick, on the torque-free QPs ProxQP solved
+    on the roll, it finds the same optimum (objective and torques) within the constraints, and the
+    warm start saves active-set iterations.
+    """
     warm = DaqpSolver()
     worst_tau, worst_obj, iterations = 0.0, 0.0, {'warm': 0, 'cold': 0}
     for problem, solution, out in roll_qps:
@@ -90,9 +92,11 @@ def test_daqp_in_the_loop_finds_proxqps_optimum(roll_qps):
 
 
 def test_daqp_reports_an_infeasible_qp_and_starts_afresh(roll_qps):
-    """An infeasible QP (one effort row with l > u), or one that needs more than the iteration
-    cap, comes back not found, with DAQP's status and no solution, instead of raising; the next
-    feasible one of that size solves from scratch."""
+    """An infeasible QP (one effort row with l > u).
+
+    Or one that needs more than the iteration cap, comes back not found, with DAQP's status and no
+    solution, instead of raising; the next feasible one of that size solves from scratch.
+    """
     qp = roll_qps[20][2].qp
     solver = DaqpSolver()
     assert solver.solve(qp).found
@@ -106,9 +110,11 @@ def test_daqp_reports_an_infeasible_qp_and_starts_afresh(roll_qps):
 
 
 def test_daqp_finds_the_optimum_from_any_warm_start(roll_qps):
-    """DAQP repairs a poor initial active set itself (why DaqpSolver makes no cold second
-    attempt): from 20 random ones, each marking a random share of the bounds and rows active,
-    the same optimum as from scratch."""
+    """DAQP repairs a poor initial active set itself.
+
+    (why DaqpSolver makes no cold second attempt): from 20 random ones, each marking a random share
+    of the bounds and rows active, the same optimum as from scratch.
+    """
     qp = roll_qps[20][2].qp
     reference = DaqpSolver().solve(qp)
     n, n_eq, n_in = qp.H.shape[0], qp.A.shape[0], qp.C.shape[0]
@@ -170,11 +176,13 @@ def test_eliminating_torques_needs_the_joint_rows_of_eq_2(roll_qps):
 
 
 def test_servo_targets_make_the_loop_average_the_qp_torques(robot, roll_qps):
-    """On each tick of the roll, a servo loop kp (q* - q(s)) + kd (v* - v(s)) run along the
-    planned motion q(s) = q + v s + a s^2/2 averages, over the step, to the QP's torque
-    (Simpson's rule on 8 intervals, exact for this quadratic), wherever the target is inside
-    the joint limits; the targets never leave them; a failed tick holds the present angles at
-    rest."""
+    """On each tick of the roll.
+
+    A servo loop kp (q* - q(s)) + kd (v* - v(s)) run along the planned motion q(s) = q + v s + a
+    s^2/2 averages, over the step, to the QP's torque (Simpson's rule on 8 intervals, exact for
+    this quadratic), wherever the target is inside the joint limits; the targets never leave them;
+    a failed tick holds the present angles at rest.
+    """
     gains = WholeBodyController(robot).servo_gains
     assert np.all(gains.kp > 0) and np.all(gains.kd > 0)
     inside = 0
@@ -194,8 +202,10 @@ def test_servo_targets_make_the_loop_average_the_qp_torques(robot, roll_qps):
 
 
 def test_servo_targets_without_stiffness_are_the_planned_angles(robot):
-    """A joint with kp = 0 gets the angle the plan reaches after the step, q + h v + h^2 a / 2;
-    a target past a limit is clipped and counted."""
+    """A joint with kp = 0 gets the angle the plan reaches after the step, q + h v + h^2 a / 2.
+
+    A target past a limit is clipped and counted.
+    """
     from rotation_control.control.servo_targets import ServoGains, torque_consistent_targets
     gains = ServoGains(kp=np.array([0.0, 20.0, 20.0]), kd=np.array([0.0, 0.5, 0.5]))
     q, v, a, tau = np.zeros(3), np.array([1.0, 0.0, 0.0]), np.array([2.0, 0.0, 0.0]), \
@@ -411,13 +421,15 @@ def _same_qp(a, b, rtol=1e-12):
 
 
 def test_compiled_assembly_equals_the_term_by_term_qp(robot, roll_qps):
-    """The controller's compiled torque-free QP (control/torque_free_assembly) is the QP that the
-    objectives' terms give, built term by term and by eliminating tau from the full QP, on every
-    tick of a recorded roll, both passes; the roll's symmetry objective (rows on a, not in the
-    paper) is part of the compiled assembly."""
+    """The controller's compiled torque-free QP.
+
+    (control/torque_free_assembly) is the QP that the objectives' terms give, built term by term
+    and by eliminating tau from the full QP, on every tick of a recorded roll, both passes; the
+    roll's symmetry objective (rows on a, not in the paper) is part of the compiled assembly.
+    """
     from rotation_control.control.objectives.symmetry import SymmetryObjective
     from rotation_control.control.torque_elimination import (build_torque_free_problem,
-                                                              eliminate_torques)
+                                                             eliminate_torques)
     from rotation_control.control.wbc_problem import build_problem
     controller = make_behavior('forward_roll', robot).controller
     assert controller.assembler.compiled
@@ -435,8 +447,10 @@ def test_compiled_assembly_equals_the_term_by_term_qp(robot, roll_qps):
 
 
 def test_assembler_falls_back_to_the_terms_for_other_objectives(robot, roll_qps):
-    """Per-joint pose weights are not the compiled kernel's: the term-by-term builder is used,
-    and its QP still solves to the same optimum as the full one."""
+    """Per-joint pose weights are not the compiled kernel's.
+
+    The term-by-term builder is used, and its QP still solves to the same optimum as the full one.
+    """
     from rotation_control.control.wbc_controller import load_config
     cfg = load_config({'pose': {'weight': [1.0] * robot.na}})
     controller = WholeBodyController(robot, cfg)
@@ -451,8 +465,11 @@ def test_assembler_falls_back_to_the_terms_for_other_objectives(robot, roll_qps)
 
 
 def test_kernels_are_compiled_once_before_the_first_tick(robot):
-    """Every numba kernel of the control tick has its one specialization loaded when the
-    controller is made; a roll's ticks then add none (a new one would compile mid-run)."""
+    """The controller's numba kernels are specialized once, when it is made.
+
+    Every numba kernel of the control tick has its one specialization loaded when the
+    controller is made; a roll's ticks then add none (a new one would compile mid-run).
+    """
     from rotation_control.control import (contact_points, contact_supervisor, servo_targets,
                                           torque_free_assembly, wbc_controller, wbc_problem)
     from rotation_control.control.objectives import symmetry
@@ -474,8 +491,11 @@ def test_kernels_are_compiled_once_before_the_first_tick(robot):
 
 
 def test_contact_points_are_the_geometry_corners_in_the_world(robot):
-    """Contact point positions from the compiled forward kinematics equal pinocchio's placements
-    of every candidate corner (and a sphere's lowest point) near the ground."""
+    """The compiled forward kinematics' contact points equal pinocchio's.
+
+    Contact point positions from the compiled forward kinematics equal pinocchio's placements
+    of every candidate corner (and a sphere's lowest point) near the ground.
+    """
     from rotation_control.control.contact_points import ContactPointFinder
     rng = np.random.default_rng(4)
     finder = ContactPointFinder(robot)
@@ -503,10 +523,13 @@ def test_contact_points_are_the_geometry_corners_in_the_world(robot):
 
 
 def test_joint_acceleration_bounds_land_the_step_on_the_limit_margin(robot, roll_qps):
-    """With either bound, q + H (v + h a) is at the limit margin (H the configured horizon, h by
-    default), or the joint speed after the step v + h a at the actuator's speed limit (the
-    no-load speed), whichever is tighter, unless the effort cannot reach it (then the bound is the
-    effort's reach) or the joint is already outside (then it stays)."""
+    """With either bound.
+
+    Q + H (v + h a) is at the limit margin (H the configured horizon, h by default), or the joint
+    speed after the step v + h a at the actuator's speed limit (the no-load speed), whichever is
+    tighter, unless the effort cannot reach it (then the bound is the effort's reach) or the joint
+    is already outside (then it stays).
+    """
     from rotation_control.control.wbc_problem import joint_acceleration_bounds
     limit = robot.actuators.speed_limit
     speed_bound_seen = 0
@@ -539,10 +562,13 @@ def test_joint_acceleration_bounds_land_the_step_on_the_limit_margin(robot, roll
 
 
 def test_qp_torques_stay_within_the_envelope_at_the_present_speed(robot, roll_qps):
-    """On every tick of a recorded roll the controller's torque lies within what each servo can
+    """The controller's torque stays within the servos' torque-speed envelope.
+
+    On every tick of a recorded roll the controller's torque lies within what each servo can
     give at the tick's joint speed (model/actuator.py), the QP's torque bounds are that envelope
     (within the command range), and the planned speed after the step is within the no-load
-    speed (issue 16)."""
+    speed (issue 16).
+    """
     from rotation_control.control.actuator_limits import envelope_torque_bounds
     limit = robot.actuators.speed_limit
     at_edge = 0
@@ -572,8 +598,11 @@ def test_solve_3x3_matches_numpy():
 
 
 def test_compiled_assembly_takes_other_objectives_rows_on_the_accelerations(robot, roll_qps):
-    """An objective beyond config/wbc.yaml's whose terms are rows on a alone stays on the
-    compiled path, and its QP equals the term-by-term one; one with terms elsewhere falls back."""
+    """A new objective with rows on the accelerations alone stays on the compiled path.
+
+    An objective beyond config/wbc.yaml's whose terms are rows on a alone stays on the
+    compiled path, and its QP equals the term-by-term one; one with terms elsewhere falls back.
+    """
     from rotation_control.control.objectives import term
     from rotation_control.control.torque_elimination import build_torque_free_problem
     from rotation_control.control.torque_free_assembly import TorqueFreeAssembler

@@ -71,6 +71,7 @@ class ForwardRollBehavior(QpBehavior):
                        blend=self.motion.blend_poses(self.reference_time, self.window))
 
     def log_values(self):
+        """The base behavior's log values and the reference motion's time [s]."""
         values = super().log_values()
         values['reference_time'] = self.reference_time
         return values

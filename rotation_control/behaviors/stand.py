@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""`stand`: balance on both feet with the whole-body QP; momentum tracking holds the CM and
-excursion still while the pose tracker keeps the standing pose."""
+"""`stand`: balance on both feet with the whole-body QP.
+
+Momentum tracking holds the CM and excursion still while the pose tracker keeps the standing pose.
+"""
 import numpy as np
 
 from rotation_control.behaviors.qp_behavior import QpBehavior

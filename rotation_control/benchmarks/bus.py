@@ -30,7 +30,7 @@ def add_arguments(parser):
     parser.add_argument('--servos', type=int, default=20, help='servos on the bus (default 20)')
     parser.add_argument('--repeat', type=int, default=300, help='measured ticks per baud rate')
     parser.add_argument('--bauds', type=int, nargs='+', default=[1_000_000, 2_000_000,
-                                                                  3_000_000, 4_000_000],
+                                                                 3_000_000, 4_000_000],
                         help='baud rates [bit/s]')
     parser.add_argument('--config', default='servos.yaml', help='servo config (IDs, models)')
     parser.add_argument('--no-measure', action='store_true', help='computed figures only')

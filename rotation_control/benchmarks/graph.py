@@ -101,7 +101,6 @@ class _StageProbe:
 
     def close(self):
         """Stop; return the median time of each stage [ms] over ticks seen on every topic."""
-        import numpy as np
         self._stop.set()   # stop spinning first: a shutdown under a waiting executor can hang
         self.thread.join(timeout=2)
         self.executor.shutdown(timeout_sec=1.0)

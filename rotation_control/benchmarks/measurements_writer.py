@@ -49,9 +49,11 @@ def cpu_model():
 
 
 def git_commit(root=None):
-    """(commit, dirty) of the checkout at `root` (default: this package's); ('unknown', False)
-    outside a git checkout. `dirty`: a tracked file other than documentation (docs/, *.md)
-    differs from the commit, i.e. the code measured is not exactly the commit's."""
+    """(commit, dirty) of the checkout at `root` (default: this package's).
+
+    ('unknown', False) outside a git checkout. `dirty`: a tracked file other than documentation
+    (docs/, *.md) differs from the commit, i.e. the code measured is not exactly the commit's.
+    """
     root = Path(root) if root is not None else Path(__file__).resolve().parents[2]
 
     def git(*args):
@@ -60,7 +62,7 @@ def git_commit(root=None):
     try:
         commit = git('rev-parse', 'HEAD')
         dirty = bool(git('status', '--porcelain', '--untracked-files=no', '--', '.',
-                          ':(exclude)docs', ':(exclude)*.md'))
+                         ':(exclude)docs', ':(exclude)*.md'))
     except (OSError, subprocess.SubprocessError):
         return 'unknown', False
     return commit, dirty
@@ -104,8 +106,11 @@ def machine_context(root=None):
 
 
 def command_line(benchmark, parser, args, program='rotation-control'):
-    """The command that reproduces `args` of ``bench BENCHMARK``: every option of `parser` (the
-    benchmark's sub-parser) with its value, defaults included; output options left out."""
+    """The command that reproduces `args` of ``bench BENCHMARK``.
+
+    Every option of `parser` (the benchmark's sub-parser) with its value, defaults included; output
+    options left out.
+    """
     words = [program, 'bench', benchmark]
     for action in parser._actions:     # argparse has no public list of a parser's options
         if not action.option_strings or action.dest in OUTPUT_OPTIONS:
@@ -142,8 +147,11 @@ def flatten(figures, prefix=''):
 
 
 def format_value(value, digits=4):
-    """A figure as text: floats to `digits` significant digits (without an exponent between 1e-3
-    and 1e7), lists element by element, booleans and None as JSON, others as str."""
+    """A figure as text.
+
+    Floats to `digits` significant digits (without an exponent between 1e-3 and 1e7), lists element
+    by element, booleans and None as JSON, others as str.
+    """
     if isinstance(value, bool) or value is None:
         return json.dumps(value)
     if isinstance(value, float):

@@ -30,6 +30,7 @@ HELP = 'per-tick time of indices + both supervisor passes + torques, and per QP 
 
 
 def add_arguments(parser):
+    """Add this benchmark's options to `parser`."""
     parser.add_argument('--behavior', default='forward_roll', help='behavior to time')
     parser.add_argument('--robot', default='humanoid', metavar='NAME|PATH',
                         help='robot: a name (humanoid = RC-1, hc1 = HC-1) or the path of a robot config YAML')
@@ -41,6 +42,7 @@ def add_arguments(parser):
 
 
 def run(args):
+    """Time the behavior with each QP solver; return the figures."""
     from rotation_control.behaviors import make_behavior
     from rotation_control.control.qp_solver import (ProxQpSolver, ProxQpSparseSolver,
                                                     QpSolversSolver, make_solver)

@@ -19,6 +19,7 @@ class Parser(argparse.ArgumentParser):
     """argparse with its errors as one paragraph (no usage block), exit 2 (subparsers too)."""
 
     def error(self, message):
+        """Exit 2 with `message` on one line and a pointer to --help."""
         message = ' '.join(message.split())
         self.exit(EXIT_BAD_INPUT, f'{self.prog}: error: {message}; see {self.prog} --help\n')
 

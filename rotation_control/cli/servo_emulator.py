@@ -69,7 +69,8 @@ def parse_fault(spec, ids=None):
     """Return a function(bus, link) injecting the fault `spec` (see FAULT_HELP).
 
     `ids`: the configured servo IDs; a spec naming another ID is refused here, at parse time,
-    not when it is injected. Raises ConfigError naming the spec, the problem and the forms."""
+    not when it is injected. Raises ConfigError naming the spec, the problem and the forms.
+    """
     from rotation_control.validation import number
     match = FAULT_SPEC.match(spec)
     if match:
@@ -175,7 +176,8 @@ def _serve(args, faults, bus, link):
 class FaultFile:
     """Fault specs appended to a file while the emulator serves, injected as they come.
 
-    A bad line is reported (one line on stdout) and skipped; the emulator keeps serving."""
+    A bad line is reported (one line on stdout) and skipped; the emulator keeps serving.
+    """
 
     def __init__(self, path, ids):
         self.path, self.ids, self.offset = path, ids, 0

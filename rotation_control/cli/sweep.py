@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""`rotation-control sweep BEHAVIOR --trials N --perturb SPEC --sim SIM --out DIR`: seeded
-perturbed runs in parallel on Dask (docs/sweep.md)."""
+"""`rotation-control sweep BEHAVIOR --trials N --perturb SPEC --sim SIM --out DIR`.
+
+Seeded perturbed runs in parallel on Dask (docs/sweep.md).
+"""
 import json
 import shlex
 import sys

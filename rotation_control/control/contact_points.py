@@ -38,6 +38,7 @@ class ContactPoints:
 
     @property
     def count(self):
+        """Number of contact points P."""
         return len(self.geometry)
 
     def stacked_jacobian(self):
@@ -73,6 +74,7 @@ def near_corners(rot, pos, corners, corner_joint, drop, usable, margin, Jw, supp
         usable: which corners may be used, shape (C,) bool.
         Jw: pinocchio's data.J, every joint's Jacobian in the world frame, shape (6, nv).
         support: support[j, k] = 1 if velocity k moves joint j, shape (nj, nv).
+
     Returns:
         (corner indices (P,), world positions (P, 3), Jacobians (P, 3, nv)).
     """

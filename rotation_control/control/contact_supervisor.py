@@ -40,6 +40,7 @@ class ContactSupervisor:
             points: the pass-1 ContactPoints.
             forces_world: world-frame force at each point, shape (P, 3).
             com: CM position [m].
+
         Returns:
             sorted list of geometry indices above a threshold.
         """
@@ -77,8 +78,11 @@ def geometry_wrenches(geometry, positions, forces_world, com, n_geometries):
 
 @njit
 def loaded_geometries(wrench, touched, force_threshold, torque_threshold):
-    """Which geometries have points and a force above `force_threshold` or a torque above
-    `torque_threshold` (norms), shape (K,) bool."""
+    """Which geometries carry load, shape (K,) bool.
+
+    Loaded: points and a force above `force_threshold` or a torque above `torque_threshold`
+    (norms).
+    """
     loaded = np.zeros(wrench.shape[0], dtype=np.bool_)
     for k in range(wrench.shape[0]):
         force2 = wrench[k, 0] ** 2 + wrench[k, 1] ** 2 + wrench[k, 2] ** 2

@@ -36,10 +36,12 @@ class QpVariables:
 
     @property
     def tau(self):
+        """The joint torques tau, a slice of x."""
         return slice(0, self.na)
 
     @property
     def gamma(self):
+        """Index of gamma, the blend variable, in x."""
         return self.na
 
     @property
@@ -49,6 +51,7 @@ class QpVariables:
 
     @property
     def a(self):
+        """The generalized accelerations a, a slice of x."""
         return slice(self.na + 1, self.na + 1 + self.nv)
 
     @property
@@ -58,4 +61,5 @@ class QpVariables:
 
     @property
     def lam(self):
+        """The contact forces lambda, a slice of x (after the fixed-size part)."""
         return slice(self.n_fixed, self.n)

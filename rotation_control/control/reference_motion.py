@@ -89,8 +89,10 @@ class ReferenceMotion:
         return float(np.interp(phase, self.phases, self.times))
 
     def released(self, phase):
-        """Contact geometry indices released from control at `phase` [rad] (mod the cycle if
-        periodic), from the motion's ``release`` spans."""
+        """Contact geometry indices released from control at `phase` [rad].
+
+        (mod the cycle if periodic), from the motion's ``release`` spans.
+        """
         if self.periodic and self.phases is not None:
             phase = self.phases[0] + np.mod(phase - self.phases[0], self.phases[-1] - self.phases[0])
         return sorted({k for (a, b), ks in self.release if a <= phase < b for k in ks})

@@ -28,16 +28,20 @@ from rotation_control.errors import ConfigError, unknown_choice
 
 @dataclass(frozen=True)
 class ServoGains:
-    """Stiffness `kp` [N·m/rad] and damping `kd` [N·m·s/rad] of each joint's position loop,
-    shape (na,), in the robot's joint order."""
+    """Stiffness `kp` [N·m/rad] and damping `kd` [N·m·s/rad] of each joint's position loop.
+
+    Shape (na,), in the robot's joint order.
+    """
 
     kp: np.ndarray
     kd: np.ndarray
 
     @classmethod
     def from_config(cls, robot, config=None):
-        """Gains of ``servo_gains`` in config/wbc.yaml: `kp`, `kd` for every joint, and
-        `joints: {name: {kp:, kd:}}` for the ones that differ."""
+        """Gains of ``servo_gains`` in config/wbc.yaml.
+
+        `kp`, `kd` for every joint, and `joints: {name: {kp:, kd:}}` for the ones that differ.
+        """
         config = dict(config or {})
         kp = np.full(robot.na, float(config.get('kp', 0.0)))
         kd = np.full(robot.na, float(config.get('kd', 0.0)))
@@ -57,9 +61,11 @@ class ServoGains:
 
 
 def torque_consistent_targets(q, v, a, tau, h, gains, lower, upper):
-    """(q* [rad], v* [rad/s], clipped) for joints at angles `q`, rates `v`, planned accelerations
-    `a` [rad/s^2] and torques `tau` [N·m] over a step `h` [s] (module doc); each (na,), and
-    `clipped` the number of targets the joint limits `lower`, `upper` cut back."""
+    """(q* [rad], v* [rad/s], clipped) for joints at angles `q`, rates `v`.
+
+    Planned accelerations `a` [rad/s^2] and torques `tau` [N·m] over a step `h` [s] (module doc);
+    each (na,), and `clipped` the number of targets the joint limits `lower`, `upper` cut back.
+    """
     position, velocity = np.empty(len(q)), np.empty(len(q))
     clipped = _targets(q, v, a, tau, float(h), gains.kp, lower, upper, position, velocity)
     return position, velocity, int(clipped)
@@ -67,8 +73,11 @@ def torque_consistent_targets(q, v, a, tau, h, gains, lower, upper):
 
 @njit
 def _targets(q, v, a, tau, h, kp, lower, upper, position, velocity):
-    """The module doc's targets into `position` and `velocity`; returns how many were clipped
-    (compiled: a control tick's output stage, one loop instead of a dozen numpy calls)."""
+    """The module doc's targets into `position` and `velocity`.
+
+    Returns how many were clipped (compiled: a control tick's output stage, one loop instead of a
+    dozen numpy calls).
+    """
     clipped = 0
     for i in range(q.shape[0]):
         velocity[i] = v[i] + 0.5 * h * a[i]

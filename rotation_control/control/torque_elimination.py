@@ -34,8 +34,9 @@ from rotation_control.control.wbc_problem import (FRICTION_ROWS, FixedBlock, QpM
 
 @dataclass
 class TorqueFreeProblem(QpMatrices):
-    """The whole-body QP over y = (gamma, a, lambda): x = (tau, gamma, a, lambda) without its
-    leading tau block.
+    """The whole-body QP over y = (gamma, a, lambda).
+
+    X = (tau, gamma, a, lambda) without its leading tau block.
 
     Its inequalities are the friction pyramid rows, then the effort limits on T y + t0. ``T`` and
     ``t0`` give the torques; ``full`` is the full WbcProblem (built on first use when this one
@@ -120,8 +121,11 @@ def torque_split(fixed, na):
 
 @lru_cache(maxsize=64)
 def _bounds_template(nv, npoints):
-    """lb, ub over y with what does not change from tick to tick: 0 <= gamma <= 1 and
-    lambda_N >= 0 (read-only; the joint accelerations' bounds are written per tick)."""
+    """lb, ub over y with what does not change from tick to tick.
+
+    0 <= gamma <= 1 and lambda_N >= 0 (read-only; the joint accelerations' bounds are written per
+    tick).
+    """
     n = 1 + nv + 3 * npoints
     lb, ub = np.full(n, -np.inf), np.full(n, np.inf)
     lb[0], ub[0] = 0.0, 1.0

@@ -38,7 +38,7 @@ from rotation_control.control.objectives.zero_work import (ForceRegularizationOb
                                                            RegularizationObjective,
                                                            ZeroWorkObjective)
 from rotation_control.control.torque_elimination import (TorqueFreeProblem,
-                                                          build_torque_free_problem)
+                                                         build_torque_free_problem)
 from rotation_control.control.actuator_limits import torque_bounds
 from rotation_control.control.wbc_problem import joint_acceleration_bounds
 
@@ -216,8 +216,10 @@ class TorqueFreeAssembler:
                                  self.objectives)
 
     def _targets(self, ctx):
-        """The contact-independent inputs of the kernel (shared by both passes of a tick), or
-        None when another objective's terms are not rows on the accelerations alone."""
+        """The contact-independent inputs of the kernel (shared by both passes of a tick).
+
+        Or None when another objective's terms are not rows on the accelerations alone.
+        """
         by_type, na = self.by_type, ctx.vars.na
         lin = by_type[LinearMomentumObjective].target(ctx)
         ang = by_type[AngularMomentumObjective].target(ctx)
@@ -237,9 +239,11 @@ class TorqueFreeAssembler:
                         blend_d, tau_b, 0.0 if blend_target is None else float(blend.weight))
 
     def _extra_rows(self, ctx):
-        """(R, b_R, w_R) of the other objectives' rows on a (none: zero rows), or None when one
-        of their terms is not a row on a alone. An objective with ``rows(ctx)`` -> (R, b) and a
-        scalar weight gives them directly; otherwise its terms are read."""
+        """(R, b_R, w_R) of the other objectives' rows on a (none: zero rows).
+
+        Or None when one of their terms is not a row on a alone. An objective with ``rows(ctx)`` ->
+        (R, b) and a scalar weight gives them directly; otherwise its terms are read.
+        """
         if not self.others:
             if self._no_rows is None:
                 self._no_rows = (np.zeros((0, ctx.robot.nv)), np.zeros(0), 0.0)

@@ -43,9 +43,13 @@ from rotation_control.control.wbc_problem import ControlContext, build_problem
 from rotation_control.errors import ConfigError, unknown_choice
 from rotation_control.indices import centroidal_state
 
+
 def load_config(overrides=None, name='wbc.yaml', robot=None):
-    """The controller config of config/wbc.yaml with, per key, the robot config's ``controller``
-    section (`robot`'s per-robot settings, e.g. its servo gains) and then `overrides` merged in."""
+    """The controller config of config/wbc.yaml with, per key.
+
+    The robot config's ``controller`` section (`robot`'s per-robot settings, e.g. its servo gains)
+    and then `overrides` merged in.
+    """
     cfg, path = load_yaml(name)
     layers = [((robot.controller if robot is not None else {}),
                getattr(robot, 'config_file', str(path))), (overrides or {}, str(path))]
@@ -64,8 +68,11 @@ GAIN_PAIRS = (('kp', 'kd'), ('natural_frequency', 'damping_ratio'))
 
 
 def _merge_section(base, layer):
-    """`layer` over `base`; gains given one way (kp/kd or natural frequency/damping ratio) drop
-    the other way's from `base`, so the later layer's gains are the ones used."""
+    """`layer` over `base`.
+
+    Gains given one way (kp/kd or natural frequency/damping ratio) drop the other way's from
+    `base`, so the later layer's gains are the ones used.
+    """
     merged = dict(base)
     for given, other in (GAIN_PAIRS, GAIN_PAIRS[::-1]):
         if any(k in layer for k in given):
@@ -80,8 +87,11 @@ def _merge_section(base, layer):
 
 
 def _resolve_gains(cfg, where):
-    """kp = w^2 [1/s^2], kd = 2 zeta w [1/s] for sections given as natural_frequency w [rad/s]
-    and damping_ratio zeta (default 1)."""
+    """kp = w^2 [1/s^2].
+
+    Kd = 2 zeta w [1/s] for sections given as natural_frequency w [rad/s] and damping_ratio zeta
+    (default 1).
+    """
     for key, section in cfg.items():
         if isinstance(section, dict) and 'natural_frequency' in section:
             w = float(section.pop('natural_frequency'))
@@ -94,9 +104,12 @@ def _resolve_gains(cfg, where):
 
 
 def zero_work_weight(robot, section):
-    """W_v of the zero-work objective: ``weight`` as given, or ``normalised_weight`` x (m l)^2
-    with the robot's mass m [kg] and height l [m] (:attr:`RobotModel.height`), so one setting
-    weighs the contact velocities alike against the momentum and torque terms at any size."""
+    """W_v of the zero-work objective.
+
+    ``weight`` as given, or ``normalised_weight`` x (m l)^2 with the robot's mass m [kg] and height
+    l [m] (:attr:`RobotModel.height`), so one setting weighs the contact velocities alike against
+    the momentum and torque terms at any size.
+    """
     if 'weight' in section:
         return section['weight']
     return float(section['normalised_weight']) * (robot.mass * robot.height) ** 2
@@ -135,8 +148,11 @@ class ControllerOutput:
 
     @property
     def problem(self):
-        """The pass-2 (or failing) full WbcProblem, x = (tau, gamma, a, lambda), for inspection
-        and failure reports (built on first use when the solver got the torque-free QP)."""
+        """The pass-2 (or failing) full WbcProblem, x = (tau, gamma, a, lambda).
+
+        For inspection and failure reports (built on first use when the solver got the torque-free
+        QP).
+        """
         return self.qp.full if isinstance(self.qp, TorqueFreeProblem) else self.qp
 
 
@@ -191,8 +207,10 @@ class WholeBodyController:
         return now
 
     def _warm_up(self):
-        """Load the compiled kernels (numba; compiled and cached on disk on first use) now, with
-        the robot standing, instead of in the first control tick (hundreds of ms)."""
+        """Load the compiled kernels (numba; compiled and cached on disk on first use) now.
+
+        With the robot standing, instead of in the first control tick (hundreds of ms).
+        """
         robot = self.robot
         q, v = robot.standing_configuration(), np.zeros(robot.nv)
         centroidal = centroidal_state(robot, q, v)
@@ -245,9 +263,11 @@ class WholeBodyController:
         return problem, solution
 
     def build(self, ctx):
-        """The QP of `ctx` the solver gets: with ``eliminate_torques`` (the default) the smaller
-        one without tau (see :mod:`rotation_control.control.torque_elimination`), else the full
-        WbcProblem."""
+        """The QP of `ctx` the solver gets.
+
+        With ``eliminate_torques`` (the default) the smaller one without tau (see
+        :mod:`rotation_control.control.torque_elimination`), else the full WbcProblem.
+        """
         if self.eliminate_torques:
             return self.assembler.build(ctx)
         return build_problem(ctx, self.objectives)
@@ -355,8 +375,10 @@ class WholeBodyController:
 
 @njit
 def dynamics_terms(M_upper, nle, damping, v, dAg):
-    """(M, h, Ag_dot v, diag of M's joint block) from pinocchio's terms: M from the upper
-    triangle pinocchio fills, h = nonlinear effects + the joints' viscous damping."""
+    """(M, h, Ag_dot v, diag of M's joint block) from pinocchio's terms.
+
+    M from the upper triangle pinocchio fills, h = nonlinear effects + the joints' viscous damping.
+    """
     nv = M_upper.shape[0]
     M = np.empty((nv, nv))
     for i in range(nv):
@@ -369,8 +391,11 @@ def dynamics_terms(M_upper, nle, damping, v, dAg):
 
 
 def hold_position(robot, q):
-    """Joint targets that hold where the robot is: its present angles within the limits (where
-    finite; the middle of the range where not, or without a state)."""
+    """Joint targets that hold where the robot is.
+
+    Its present angles within the limits (where finite; the middle of the range where not, or
+    without a state).
+    """
     middle = 0.5 * (robot.lower + robot.upper)
     if q is None:
         return middle

@@ -48,7 +48,7 @@ class ControlContext:
     joint_limit_horizon: float = None  # s over which the new joint rate may approach a limit (dt)
     relax_joint_limits: bool = False   # drop the joint-limit bounds (the retry of an infeasible QP)
     fixed: object = None     # the contact-independent QP part, shared by both passes (a FixedBlock,
-                             # or the compiled assembly's inputs: control/torque_free_assembly)
+    # or the compiled assembly's inputs: control/torque_free_assembly)
 
     def with_points(self, points):
         """The same tick with another set of contact points."""
@@ -76,8 +76,10 @@ class QpMatrices:
         return 0.5 * x @ self.H @ x + self.g @ x
 
     def residuals(self, x):
-        """Constraint violations of x: the equalities (Eq. 2, max abs), the inequalities and the
-        bounds (max positive)."""
+        """Constraint violations of x.
+
+        The equalities (Eq. 2, max abs), the inequalities and the bounds (max positive).
+        """
         cx = self.C @ x
         return {
             'dynamics': float(np.abs(self.A @ x - self.b).max()) if self.b.size else 0.0,
@@ -100,7 +102,9 @@ class WbcProblem(QpMatrices):
 
 
 def joint_acceleration_bounds(ctx, margin=None, horizon=None):
-    """Bounds on joint accelerations keeping q + H (v + h a) within the limits (minus `margin` rad).
+    """Bounds on joint accelerations keeping q + H (v + h a) within the limits.
+
+    Minus `margin` rad.
 
     H is the horizon over which the new joint rate v + h a may carry the joint towards a limit; with
     H = h (the default) this is the position after the step, q + h (v + h a). A longer H is a
@@ -124,7 +128,8 @@ def _acceleration_bounds(q, v, lower, upper, margin, horizon, h, effort, inertia
 
     Besides the position limits (left out when `relax`), the joint speed after the step,
     v + h a, stays within the actuator's speed limit (a Dynamixel's no-load speed: beyond it the
-    servo cannot drive; issue 16) in every case."""
+    servo cannot drive; issue 16) in every case.
+    """
     na = lower.shape[0]
     a_lo, a_hi = np.empty(na), np.empty(na)
     for i in range(na):

@@ -95,8 +95,11 @@ class FlatFootEstimator:
 
     # -- estimate --------------------------------------------------------------------------------
     def update(self, ns, joint_q, joint_v):
-        """Estimate (q, v) from joint angles [rad] and rates [rad/s]; pinocchio conventions,
-        shapes (nq,), (nv,). `ns` is the stamp [ns] (unused: the estimate is instantaneous)."""
+        """Estimate (q, v) from joint angles [rad] and rates [rad/s].
+
+        Pinocchio conventions, shapes (nq,), (nv,). `ns` is the stamp [ns] (unused: the estimate is
+        instantaneous).
+        """
         model, data = self.robot.model, self.robot.data
         q = self.robot.configuration(np.asarray(joint_q, dtype=float))
         pin.forwardKinematics(model, data, q)

@@ -34,8 +34,11 @@ class LegImuEstimator:
         self.in_flight = False
 
     def _lowest(self, q):
-        """((geometry, corner), point): the lowest corner of any candidate, or a sphere's lowest
-        point, relative to the base origin in world axes."""
+        """((geometry, corner), point).
+
+        The lowest corner of any candidate, or a sphere's lowest point, relative to the base origin
+        in world axes.
+        """
         pin.forwardKinematics(self.robot.model, self.robot.data, q)
         corners = [c.lowest_corner(self.robot.data.oMi[c.joint_id]) for c in self.contacts]
         k = int(np.argmin([point[2] for _, point in corners]))

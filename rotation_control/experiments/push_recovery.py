@@ -63,8 +63,10 @@ def survived(robot, log, push_tick):
 
 
 def largest_impulse(robot, sim, direction_deg, high=None, iterations=6):
-    """Bisection for the largest survived impulse [N s] in a horizontal direction, up to `high`
-    (default: the impulse that would give the whole body 1 m/s)."""
+    """Bisection for the largest survived impulse [N s] in a horizontal direction.
+
+    Up to `high` (default: the impulse that would give the whole body 1 m/s).
+    """
     high = 1.0 * robot.mass if high is None else high
     unit = np.array([np.cos(np.radians(direction_deg)), np.sin(np.radians(direction_deg)), 0.0])
     lo, hi = 0.0, high

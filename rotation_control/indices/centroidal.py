@@ -63,8 +63,10 @@ def centroidal_state(robot, q, v):
 
 @njit
 def solve_3x3(A, b):
-    """x with A x = b for an invertible 3x3 A, by Cramer's rule (np.linalg.solve costs ~20 us
-    of overhead on a 3x3 from Python)."""
+    """x with A x = b for an invertible 3x3 A.
+
+    By Cramer's rule (np.linalg.solve costs ~20 us of overhead on a 3x3 from Python).
+    """
     c00 = A[1, 1] * A[2, 2] - A[1, 2] * A[2, 1]
     c01 = A[1, 2] * A[2, 0] - A[1, 0] * A[2, 2]
     c02 = A[1, 0] * A[2, 1] - A[1, 1] * A[2, 0]

@@ -153,8 +153,10 @@ class ActuatorSet:
         return len(self.actuators)
 
     def bounds(self, omega):
-        """(lower, upper) torque [N m] each joint's actuator can give at joint speeds `omega`
-        [rad/s], shape (na,) each; lower <= upper."""
+        """Torque bounds the actuators give at joint speeds `omega` [rad/s].
+
+        Returns (lower, upper) torque [N m] per joint, shape (na,) each; lower <= upper.
+        """
         return _bounds(self.peak, self.slope, self.cap, self.vcut, np.asarray(omega, dtype=float))
 
     def clip(self, command, omega):
@@ -163,14 +165,17 @@ class ActuatorSet:
         return np.minimum(np.maximum(command, lower), upper)
 
     def output_torque(self, tau, omega):
-        """Net output torque tau - d w [N m] (the motor's torque less the joint's friction): the
-        quantity the datasheet's torque-speed line describes."""
+        """Net output torque tau - d w [N m] (the motor's torque less the joint's friction).
+
+        The quantity the datasheet's torque-speed line describes.
+        """
         return tau - self.damping * np.asarray(omega, dtype=float)
 
     def linearized(self, command, omega, omega_next=None):
-        """The clipped torque as tau0 - k w+ for a semi-implicit step, from the speed `omega` at
-        its start (and, optionally, the end speed `omega_next` of a first solve): (tau0, k),
-        shape (na,) each.
+        """The clipped torque as tau0 - k w+ for a semi-implicit step.
+
+        From the speed `omega` at its start (and, optionally, the end speed `omega_next` of a first
+        solve): (tau0, k), shape (na,) each.
 
         Where the command lies within the envelope at both speeds, tau0 = command, k = 0; where a
         back-EMF line (driving or braking) cuts it at either, tau0 = +-tau_s and k = the line's

@@ -48,8 +48,10 @@ class ContactGeometry:
         return self.lowest_corner(world_from_joint, up)[1]
 
     def lowest_corner(self, world_from_joint, up=np.array([0.0, 0.0, 1.0])):
-        """(index into ``corners_local()``, world point) of the lowest point along ``up``: a box's
-        lowest corner, or a sphere's lowest point (index 0)."""
+        """(index into ``corners_local()``, world point) of the lowest point along ``up``.
+
+        A box's lowest corner, or a sphere's lowest point (index 0).
+        """
         frame = world_from_joint * self.placement
         pts = frame.rotation @ self.corners_local().T + frame.translation[:, None]
         i = int(np.argmin(up @ pts))

@@ -146,8 +146,10 @@ class _Writer:
             f'    <dynamics damping="0" friction="0"/>\n  </joint>\n')
 
     def chain(self, parent, prefix, dofs, xyz, child, segment, segment_mass):
-        """Joints `prefix_dof` for each dof in order from `parent` to `child`, at `xyz` in the
-        parent; returns the mass the intermediate links took from `segment`."""
+        """Joints `prefix_dof` for each dof in order from `parent` to `child`.
+
+        At `xyz` in the parent; returns the mass the intermediate links took from `segment`.
+        """
         link, taken = parent, 0.0
         for i, dof in enumerate(dofs):
             name = f'{prefix}_{dof}' if dof else prefix
@@ -175,12 +177,15 @@ def _v(x):
 
 
 def segment_properties(body, height, mass):
-    """Per de Leva segment: length [m], mass [kg], CM fraction, radii of gyration [m] (sag,
-    trans, long), with lengths scaled so that ankle height + shank + thigh + trunk + head = H."""
+    """Per de Leva segment.
+
+    Length [m], mass [kg], CM fraction, radii of gyration [m] (sag, trans, long), with lengths
+    scaled so that ankle height + shank + thigh + trunk + head = H.
+    """
     table = body['de_leva_1996_male']['segments']
     ankle = body['winter_2009_fractions']['ankle_height'] * height
     stack_mm = sum(table[s]['length'] for s in ('shank', 'thigh', 'lower_trunk', 'middle_trunk',
-                                                 'upper_trunk', 'head'))
+                                                'upper_trunk', 'head'))
     scale = (height - ankle) / (stack_mm / 1000.0)
     out = {}
     for name, s in table.items():
@@ -223,11 +228,13 @@ def build(height=DEFAULT_HEIGHT, mass=DEFAULT_MASS, body=None):
            inertia('lower_trunk', seg['lower_trunk']['mass']),
            shapes=[('box', (0, 0, (lt - 0.05 * H) / 2), (0.06 * H, 0.095 * H, (lt + 0.05 * H) / 2),
                     'pelvis')])
-    taken = w.chain('pelvis', 'lumbar', ('yaw', 'roll', 'pitch'), (0, 0, lt), 'abdomen', 'middle_trunk', m_abd)
+    taken = w.chain('pelvis', 'lumbar', ('yaw', 'roll', 'pitch'), (0, 0, lt), 'abdomen',
+                    'middle_trunk', m_abd)
     w.link('abdomen', 'middle_trunk', m_abd - taken, (0, 0, (1 - seg['middle_trunk']['com']) * mt),
            inertia('middle_trunk', m_abd - taken),
            shapes=[('box', (0, 0, mt / 2), (0.055 * H, 0.08 * H, mt / 2), 'abdomen')])
-    taken = w.chain('abdomen', 'thoracic', ('yaw', 'roll', 'pitch'), (0, 0, mt), 'thorax', 'upper_trunk', m_thx)
+    taken = w.chain('abdomen', 'thoracic', ('yaw', 'roll', 'pitch'), (0, 0, mt), 'thorax',
+                    'upper_trunk', m_thx)
     w.link('thorax', 'upper_trunk', m_thx - taken, (0, 0, (1 - seg['upper_trunk']['com']) * ut),
            inertia('upper_trunk', m_thx - taken),
            shapes=[('box', (0, 0, ut / 2), (0.065 * H, 0.09 * H, ut / 2), 'thorax')])
@@ -250,7 +257,8 @@ def build(height=DEFAULT_HEIGHT, mass=DEFAULT_MASS, body=None):
                shapes=[('sphere', (0, 0, 0), r_sh, f'{side}_shoulder'),
                        ('sphere', (0, 0, -ua), r_el, f'{side}_elbow')],
                visuals=[('cylinder', (0, 0, -ua / 2), (r_el, ua))])
-        w.chain(f'{side}_upper_arm', f'{side}_elbow', (None,), (0, 0, -ua), f'{side}_forearm', 'forearm', m_fa)
+        w.chain(f'{side}_upper_arm', f'{side}_elbow', (None,), (0, 0, -ua), f'{side}_forearm',
+                'forearm', m_fa)
         r_fa = 0.02 * H
         w.link(f'{side}_forearm', 'forearm', m_fa, (0, 0, -seg['forearm']['com'] * fa),
                inertia('forearm', m_fa),

@@ -100,8 +100,11 @@ class RobotModel:
     # -- construction helpers -------------------------------------------------------------------
     @classmethod
     def load(cls, config='humanoid'):
-        """Load a robot config and its URDF: a robot name (``humanoid`` is RC-1, ``hc1`` HC-1),
-        a file name under config/, or a path (:func:`rotation_control.resources.robot_config_path`)."""
+        """Load a robot config and its URDF.
+
+        A robot name (``humanoid`` is RC-1, ``hc1`` HC-1), a file name under config/, or a path
+        (:func:`rotation_control.resources.robot_config_path`).
+        """
         data, path = load_yaml(robot_config_path(config))
         return cls.from_config(data, path)
 
@@ -161,8 +164,11 @@ class RobotModel:
         return tuple(contacts)
 
     def _apply_actuators(self, config):
-        """Armature and viscous damping per joint: the URDF's damping, the servo models' armature
-        (if a servo config is named), then the robot config's ``armature`` and ``damping``."""
+        """Armature and viscous damping per joint.
+
+        The URDF's damping, the servo models' armature (if a servo config is named), then the robot
+        config's ``armature`` and ``damping``.
+        """
         self.armature = np.zeros(self.na)
         self.damping = np.array(self.model.damping[BASE_DOFS:])
         self.torque_resolution = np.zeros(self.na)  # N·m per command count; 0 = continuous
@@ -176,9 +182,12 @@ class RobotModel:
         self._build_actuators(config, facts_of)
 
     def joint_settings(self, spec, key, current):
-        """Per-joint values, shape (na,), from a robot config mapping {joint name or fnmatch
-        pattern: value, default: value}: an exact name wins over a pattern, a pattern over
-        ``default``, ``default`` over `current` (the value without the setting)."""
+        """Per-joint values, shape (na,).
+
+        From a robot config mapping {joint name or fnmatch pattern: value, default: value}: an
+        exact name wins over a pattern, a pattern over ``default``, ``default`` over `current` (the
+        value without the setting).
+        """
         if not isinstance(spec, dict):
             spec = {'default': spec}
         out = np.array(current, dtype=float)
@@ -200,8 +209,10 @@ class RobotModel:
         return out
 
     def _apply_servos(self, config):
-        """Armature and torque resolution per joint from the servo config's Dynamixel models;
-        returns each servo joint's datasheet facts by joint name."""
+        """Armature and torque resolution per joint from the servo config's Dynamixel models.
+
+        Returns each servo joint's datasheet facts by joint name.
+        """
         facts_of = {}
         servos, servo_path = load_yaml(config['servos'])
         models, models_path = load_yaml(servos.get('models', 'dynamixel_models.yaml'))
@@ -273,8 +284,11 @@ class RobotModel:
 
     @property
     def height(self):
-        """Vertical extent [m] of the contact geometry with every joint at 0 (the robot's size, for
-        settings given as fractions of it: e.g. config/wbc.yaml's zero-work weight)."""
+        """Vertical extent [m] of the contact geometry with every joint at 0.
+
+        The robot's size, for settings given as fractions of it: e.g. config/wbc.yaml's zero-work
+        weight.
+        """
         if getattr(self, '_height', None) is None:
             q = self.configuration(np.zeros(self.na))
             pin.forwardKinematics(self.model, self.data, q)

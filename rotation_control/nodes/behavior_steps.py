@@ -93,9 +93,12 @@ class BehaviorStep:
         return out.tau
 
     def _touching(self, q, touch_height):
-        """Names of the non-head geometry whose lowest point (``ContactGeometry.lowest_point``,
-        up = z) is below ``touch_height``; every corner's height at once, from each moving
-        joint's placement (the corners in their joint frame are constant, built once)."""
+        """Names of the non-head geometry whose lowest point.
+
+        (``ContactGeometry.lowest_point``, up = z) is below ``touch_height``; every corner's height
+        at once, from each moving joint's placement (the corners in their joint frame are constant,
+        built once).
+        """
         import pinocchio as pin
         pin.forwardKinematics(self.robot.model, self.robot.data, q)
         if self._heights is None:
@@ -135,8 +138,11 @@ def shared_step(key, make):
 
 
 class _CornerHeights:
-    """Lowest height of each contact geometry: its box corners (or sphere centre, less the
-    radius) in its joint's frame, placed by that joint's world placement."""
+    """Lowest height of each contact geometry.
+
+    Its box corners (or sphere centre, less the radius) in its joint's frame, placed by that
+    joint's world placement.
+    """
 
     def __init__(self, contacts):
         self.names = [c.name for c in contacts]

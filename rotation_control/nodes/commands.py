@@ -64,9 +64,11 @@ def _order(names, joint_names):
 
 
 def parse_gains(msg, joint_names):
-    """(kp [N m/rad], kd [N m s/rad]) in the robot's order from a ``/joint_command_gains``
-    JointState; raises CommandRejected on a wrong or repeated name, a missing, non-finite or
-    negative gain."""
+    """Gains in the robot's order from a ``/joint_command_gains`` JointState.
+
+    Returns (kp [N m/rad], kd [N m s/rad]); raises CommandRejected on a wrong or repeated name, a
+    missing, non-finite or negative gain.
+    """
     order = _order(list(msg.name), joint_names)
     out = []
     for field, what in (('position', 'kp'), ('velocity', 'kd')):

@@ -48,16 +48,20 @@ class ContactSupervisorNode(Node):
 
 
 def behavior_step(node):
-    """The BehaviorStep of the node's ``robot``, ``behavior`` and ``control_rate``: shared by the
-    supervisor and controller nodes of one process (see behavior_steps.shared_step)."""
+    """The BehaviorStep of the node's ``robot``, ``behavior`` and ``control_rate``.
+
+    Shared by the supervisor and controller nodes of one process (see behavior_steps.shared_step).
+    """
     from rotation_control.nodes.behavior_steps import BehaviorStep, shared_step
     key = (node.p('robot'), node.p('behavior'), node.p('control_rate'), node.p('sim'))
     return shared_step(key, lambda: BehaviorStep(load_behavior(node)[1]))
 
 
 def load_behavior(node):
-    """(robot, behavior) named by the node's ``robot``, ``behavior``, ``control_rate`` and
-    ``sim``."""
+    """(robot, behavior) the node's parameters name.
+
+    From its ``robot``, ``behavior``, ``control_rate`` and ``sim`` parameters.
+    """
     from rotation_control.behaviors import make_behavior
     from rotation_control.model import RobotModel
     robot = RobotModel.load(node.p('robot'))

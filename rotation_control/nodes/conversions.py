@@ -54,8 +54,10 @@ def joint_state(ns, names, position, velocity, effort=()):
 
 
 def floats(values):
-    """A list of Python floats of `values` (a numpy array or a sequence of numbers), converted
-    in one numpy call rather than element by element."""
+    """A list of Python floats of `values` (a numpy array or a sequence of numbers).
+
+    Converted in one numpy call rather than element by element.
+    """
     return np.asarray(values, dtype=float).ravel().tolist()
 
 
@@ -117,8 +119,11 @@ def sim_state(ns, base_odometry, joints_msg, order):
 
 
 def imu(ns, quat_xyzw, angular_velocity, specific_force, frame_id='base_link'):
-    """sensor_msgs/Imu: orientation of `frame_id` in odom, rates [rad/s] and specific force
-    [m/s^2] in `frame_id` (an accelerometer at rest reads +9.81 up)."""
+    """sensor_msgs/Imu.
+
+    Orientation of `frame_id` in odom, rates [rad/s] and specific force [m/s^2] in `frame_id` (an
+    accelerometer at rest reads +9.81 up).
+    """
     msg = Imu()
     msg.header.stamp = stamp(ns)
     msg.header.frame_id = frame_id
@@ -182,8 +187,11 @@ def contact_set(ns, active, candidates=None):
 
 
 def contact_forces(ns, names, forces, frame_id='odom'):
-    """std_msgs/String holding JSON ``{"stamp_ns", "frame_id", "forces": {name: [fx, fy, fz]}}``
-    with the world-frame force [N] on every touching candidate geometry."""
+    """Contact forces as a std_msgs/String holding JSON.
+
+    ``{"stamp_ns", "frame_id", "forces": {name: [fx, fy, fz]}}`` with the world-frame force [N] on
+    every touching candidate geometry.
+    """
     forces = np.asarray(forces, dtype=float)
     touching = np.flatnonzero(np.any(forces != 0.0, axis=1))
     body = {'stamp_ns': int(ns), 'frame_id': frame_id,
@@ -217,8 +225,10 @@ def _set_pose(pose, position, rotation):
 
 
 def centroidal_target(ns, sample, frame_id='odom'):
-    """nav_msgs/Odometry of a flight-plan sample (:class:`~rotation_control.planner.timeline.
-    PlanSample`): pose = CM [m] and R_phi, twist = CM velocity [m/s] and omega [rad/s].
+    """nav_msgs/Odometry of a flight-plan sample.
+
+    (:class:`~rotation_control.planner.timeline. PlanSample`): pose = CM [m] and R_phi, twist = CM
+    velocity [m/s] and omega [rad/s].
 
     Both header.frame_id and child_frame_id are `frame_id`: Odometry's twist is expressed in
     child_frame_id, and the plan's velocities are world-frame.

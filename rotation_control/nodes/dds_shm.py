@@ -40,8 +40,10 @@ def _held(lock_file):
 
 
 def remove_stale(since=None, root=SHM):
-    """Remove Fast DDS files no living process holds; only names not in `since` (a snapshot
-    taken before our processes started) when given. Returns the names removed.
+    """Remove Fast DDS files no living process holds.
+
+    Only names not in `since` (a snapshot taken before our processes started) when given. Returns
+    the names removed.
 
     A segment or port goes with its ``_el`` lock file once no process holds that lock; a port
     whose ``_el`` is already gone (its last listener exited) goes with its ``sem.*_mutex``.

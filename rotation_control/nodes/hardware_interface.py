@@ -139,8 +139,11 @@ class HardwareInterface(LifecycleNode):
         return TransitionCallbackReturn.SUCCESS
 
     def _make_plant(self, make_plant):
-        """The backend; a servo bring-up that fails is retried (``configure_attempts``) from a
-        freshly opened port: a reply that came late on a busy bus is then gone."""
+        """The backend.
+
+        A servo bring-up that fails is retried (``configure_attempts``) from a freshly opened port:
+        a reply that came late on a busy bus is then gone.
+        """
         from rotation_control.errors import ServoError
         attempts = self.p('configure_attempts') if self.p('backend') == 'dynamixel' else 1
         for attempt in range(1, attempts + 1):
@@ -382,8 +385,11 @@ class HardwareInterface(LifecycleNode):
 
     # -- free-running --------------------------------------------------------------------------
     def _free_run(self):
-        """Fixed-rate loop: tick k is due to finish by its start slot + one period; a tick that
-        finishes later is a deadline miss, and the schedule restarts from its end (no burst)."""
+        """Fixed-rate loop: tick k is due to finish by its start slot + one period.
+
+        A tick that finishes later is a deadline miss, and the schedule restarts from its end (no
+        burst).
+        """
         period = self.dt
         self.tick_durations = collections.deque(maxlen=100000)
         self._set_realtime(self.p('realtime_priority'))
@@ -463,9 +469,11 @@ class HardwareInterface(LifecycleNode):
                 self._publish_servo_tick()
 
     def _watch_driver_state(self):
-        """On entering or leaving the driver's safe state, publish /diagnostics at once; the
-        ERROR of a safe state is latched until published (one shorter than the diagnostics
-        period still shows)."""
+        """On entering or leaving the driver's safe state, publish /diagnostics at once.
+
+        The ERROR of a safe state is latched until published (one shorter than the diagnostics
+        period still shows).
+        """
         state = self.plant.driver.state.value
         previous, self._driver_state = getattr(self, '_driver_state', state), state
         if state == previous:

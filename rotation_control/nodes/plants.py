@@ -1,6 +1,8 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""What the hardware node drives: a simulator stepped in time, or the servo bus. No rclpy here.
+"""What the hardware node drives: a simulator stepped in time, or the servo bus.
+
+No rclpy here.
 
 Both give one :class:`Reading` per tick in the robot's joint order; the simulated one adds
 ground truth (base state, contacts) and a simulated IMU.
@@ -54,8 +56,10 @@ class SimPlant:
         self._v_world_prev = self._v_world_now = None
 
     def reading(self, contacts=True):
-        """The state now, with the IMU's specific force from the change of base velocity;
-        ``contacts=False`` leaves the contact forces out (None), for a tick nobody reads them."""
+        """The state now, with the IMU's specific force from the change of base velocity.
+
+        ``contacts=False`` leaves the contact forces out (None), for a tick nobody reads them.
+        """
         s = self.backend.state()
         R = quat_to_matrix(s.q[3:7])
         v_world = R @ s.v[:3]
@@ -116,8 +120,11 @@ class ServoPlant:
             self.driver.deactivate()
 
     def tick(self, tau, position=None, velocity=None, gains=None):
-        """Read, then write torques and, for position loops, targets [rad, rad/s] with
-        `gains` (kp [N m/rad], kd [N m s/rad]), all in the robot's order; returns TickResult."""
+        """Read, then write torques and, for position loops.
+
+        Targets [rad, rad/s] with `gains` (kp [N m/rad], kd [N m s/rad]), all in the robot's order;
+        returns TickResult.
+        """
         from rotation_control.servo.commands import Command
 
         def bus(values):
@@ -145,9 +152,12 @@ class ServoPlant:
 
 def make_plant(robot, backend, control_dt, servo_config='servos.yaml', port='', baudrate=0,
                operating_mode='', perturb=''):
-    """A SimPlant for ``mujoco``/``lcp``, a ServoPlant (configured) for ``dynamixel``; `port`,
-    `baudrate` and every servo's `operating_mode` override the bus config when set; `perturb`, a
-    perturbation spec (:mod:`rotation_control.sim.perturbation`), perturbs a simulated plant."""
+    """A SimPlant for ``mujoco``/``lcp``, a ServoPlant (configured) for ``dynamixel``.
+
+    `port`, `baudrate` and every servo's `operating_mode` override the bus config when set;
+    `perturb`, a perturbation spec (:mod:`rotation_control.sim.perturbation`), perturbs a simulated
+    plant.
+    """
     if backend == 'dynamixel' and perturb:
         raise ConfigError('perturb applies to a simulated plant (backend mujoco or lcp), not to '
                           "the servo bus; leave it '' with backend dynamixel")

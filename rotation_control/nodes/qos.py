@@ -29,9 +29,12 @@ TF = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100,
 
 
 def quiet_subscription():
-    """Event callbacks for per-tick subscriptions: none. rclpy's defaults add two QoS-event
-    entities per subscription to every wait, which costs latency on the control path; the
-    profiles above are fixed, so incompatible-QoS events cannot happen between our nodes."""
+    """Event callbacks for per-tick subscriptions.
+
+    None. rclpy's defaults add two QoS-event entities per subscription to every wait, which costs
+    latency on the control path; the profiles above are fixed, so incompatible-QoS events cannot
+    happen between our nodes.
+    """
     from rclpy.event_handler import SubscriptionEventCallbacks
     return SubscriptionEventCallbacks(use_default_callbacks=False)
 
@@ -46,9 +49,11 @@ COUNT_PERIOD = 0.05  # s, a publisher's subscriber count is asked of DDS at most
 
 
 def subscription_count(publisher):
-    """``publisher.get_subscription_count()``, asked of DDS at most every COUNT_PERIOD (a call
-    per message per tick adds up; a new subscriber is noticed within 50 ms, well within the
-    time discovery takes anyway)."""
+    """``publisher.get_subscription_count()``.
+
+    Asked of DDS at most every COUNT_PERIOD (a call per message per tick adds up; a new subscriber
+    is noticed within 50 ms, well within the time discovery takes anyway).
+    """
     now = time.monotonic()
     cached = getattr(publisher, '_count_cache', None)
     if cached is None or now >= cached[1]:
@@ -58,9 +63,11 @@ def subscription_count(publisher):
 
 
 def publish_if_heard(publisher, make_message):
-    """Publish ``make_message()`` only when someone subscribes: observer topics (indices,
-    contacts, the IMU in ground-truth runs) then cost nothing per tick. Returns the message or
-    None."""
+    """Publish ``make_message()`` only when someone subscribes.
+
+    Observer topics (indices, contacts, the IMU in ground-truth runs) then cost nothing per tick.
+    Returns the message or None.
+    """
     if subscription_count(publisher) == 0:
         return None
     msg = make_message()

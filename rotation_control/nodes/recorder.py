@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""`recorder`: the graph's topics into an MCAP file (``record:=PATH.mcap``) and/or a live
-Foxglove view (``view:=true``), as ``ros2 bag record`` and a Foxglove bridge would.
+"""`recorder`.
+
+The graph's topics into an MCAP file (``record:=PATH.mcap``) and/or a live Foxglove view
+(``view:=true``), as ``ros2 bag record`` and a Foxglove bridge would.
 
 Subscribes to every topic of :data:`GRAPH_TOPICS` whose message package is installed, with the
 publishers' QoS (latched topics transient local, so a late start still gets

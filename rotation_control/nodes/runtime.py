@@ -12,8 +12,9 @@ LEVELS = {'ok': DiagnosticStatus.OK, 'warn': DiagnosticStatus.WARN,
 
 
 def run_node(factory, args=None, after_create=None, subscriptions_first=False):
-    """Create the node of `factory()` and spin it until SIGINT, SIGTERM or shutdown; return an
-    exit code. `factory` may also be a list of factories: the nodes share one executor.
+    """Create the node of `factory()` and spin it until SIGINT, SIGTERM or shutdown.
+
+    Return an exit code. `factory` may also be a list of factories: the nodes share one executor.
 
     rclpy's own signal handlers are off: SIGINT and SIGTERM set a flag the spin loop checks at
     least every 0.1 s (no exception thrown into a callback half-way), then each node is closed
@@ -91,8 +92,10 @@ DDS_POLL_PERIOD = 0.002  # s, longest time without a look at DDS while in-proces
 
 
 def intra_process():
-    """Whether composed nodes hand messages over in-process (:class:`IntraProcess`): yes
-    unless ``ROTATION_CONTROL_INTRA_PROCESS`` is ``0`` (to compare, or to rule it out)."""
+    """Whether composed nodes hand messages over in-process (:class:`IntraProcess`).
+
+    Yes unless ``ROTATION_CONTROL_INTRA_PROCESS`` is ``0`` (to compare, or to rule it out).
+    """
     import os
     return os.environ.get('ROTATION_CONTROL_INTRA_PROCESS', '1') != '0'
 
@@ -101,11 +104,13 @@ EXECUTORS = ('loop', 'events', 'single')
 
 
 def executor_kind():
-    """How nodes are spun, from ``ROTATION_CONTROL_EXECUTOR`` (default ``loop``): ``loop`` is
-    :class:`SubscriptionLoop` for the subscriptions of nodes run with ``subscriptions_first``
-    and a SingleThreadedExecutor for the rest; ``events`` rclpy's EventsExecutor
-    (``rclpy.experimental``) for everything; ``single`` a SingleThreadedExecutor for
-    everything. For comparing them (``rotation-control bench graph``)."""
+    """How nodes are spun, from ``ROTATION_CONTROL_EXECUTOR`` (default ``loop``).
+
+    ``loop`` is :class:`SubscriptionLoop` for the subscriptions of nodes run with
+    ``subscriptions_first`` and a SingleThreadedExecutor for the rest; ``events`` rclpy's
+    EventsExecutor (``rclpy.experimental``) for everything; ``single`` a SingleThreadedExecutor for
+    everything. For comparing them (``rotation-control bench graph``).
+    """
     import os
     kind = os.environ.get('ROTATION_CONTROL_EXECUTOR', '') or 'loop'
     if kind not in EXECUTORS:
@@ -151,9 +156,11 @@ class SubscriptionLoop:
         self._next_dds = 0.0
 
     def spin_once(self, timeout_sec):
-        """Run the callbacks of the messages handed over in-process so far, then wait up to
-        `timeout_sec` [s] (not at all if more were handed over meanwhile) and run the callback
-        of every subscription with a message."""
+        """Run the callbacks of the messages handed over in-process so far.
+
+        Then wait up to `timeout_sec` [s] (not at all if more were handed over meanwhile) and run
+        the callback of every subscription with a message.
+        """
         now = time.monotonic()
         if now >= self._next_check:   # a subscription or publisher was added or removed?
             self._next_check = now + SERVICE_PERIOD
@@ -294,6 +301,7 @@ class StallWatch:
 
     @classmethod
     def from_environment(cls):
+        """A watchdog with the threshold [s] of ROTATION_CONTROL_STALL_REPORT (none if unset)."""
         import os
         value = os.environ.get('ROTATION_CONTROL_STALL_REPORT', '')
         try:
@@ -313,6 +321,7 @@ class StallWatch:
         self.last = now
 
     def stop(self):
+        """Stop watching."""
         self._stop.set()
 
     def _watch(self):
@@ -338,8 +347,10 @@ def _interrupt(signum, frame):
 
 
 def end_reason(error=''):
-    """``end_reason`` of a node's recording: 'error: ...', 'interrupted: SIGNAME' or
-    'completed'."""
+    """``end_reason`` of a node's recording.
+
+    One of 'error: ...', 'interrupted: SIGNAME' or 'completed'.
+    """
     if error:
         return f'error: {error}'
     return f'interrupted: {STOPPED_BY[0]}' if STOPPED_BY else 'completed'

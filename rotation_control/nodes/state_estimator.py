@@ -64,9 +64,9 @@ class StateEstimator(Node):
         self._last = None  # (ns, omega) of the previous tick, to advance the excursion
         self.cache = []
         self.odom_pub = self.create_publisher(Odometry, '/odom', qos.STATE,
-                                         event_callbacks=qos.quiet_publisher())
+                                              event_callbacks=qos.quiet_publisher())
         self.index_pubs = {k: self.create_publisher(t, f'/rotation_indices/{k}', qos.STATE,
-                                         event_callbacks=qos.quiet_publisher())
+                                                    event_callbacks=qos.quiet_publisher())
                            for k, t in INDEX_TOPICS.items()}
         self.tf_pub = self._tf_publisher()
         source = 'truth' if self.p('ground_truth') else self.p('orientation_source')
@@ -155,7 +155,7 @@ class StateEstimator(Node):
         ]
         if self.tf_pub is not None:
             out.append((self.tf_pub, lambda: cv.tf_message(ns, state.q[:7], f, self.base,
-                                                            self.links(state.q))))
+                                                           self.links(state.q))))
         self.cache = [[pub, make, qos.publish_if_heard(pub, make)] for pub, make in out]
 
     def _republish(self, ns):

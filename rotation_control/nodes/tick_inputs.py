@@ -27,11 +27,14 @@ def subscribe_state(node, key, msg_type, topic, callback, **kwargs):
 
 
 def subscribe_tick(node, on_tick, on_repeat, with_active=False, lazy_centroidal=False):
-    """Subscribe `node` to the inputs of a tick; call ``on_tick(ns, state, centroidal, excursion,
-    active)`` once all arrived with the same stamp (active: names, or None).
+    """Subscribe `node` to the inputs of a tick.
+
+    Call ``on_tick(ns, state, centroidal, excursion, active)`` once all arrived with the same stamp
+    (active: names, or None).
 
     `lazy_centroidal`: the centroidal state is computed when first read (behaviors without a
-    QP, which may not read it: ``hold``); otherwise before ``on_tick``, as the QP expects."""
+    QP, which may not read it: ``hold``); otherwise before ``on_tick``, as the QP expects.
+    """
     order = cv.JointOrder(node.robot.joint_names)
 
     def complete(ns, msgs):

@@ -111,6 +111,7 @@ def integrate_flight(y_known, duration, schedule, mass, known='takeoff', steps=4
         y_known: state at take-off (known='takeoff') or at touch-down (known='landing').
         duration: flight time T2 [s]; schedule: :class:`InertiaSchedule` over [0, T2].
         mass: [kg]; steps: RK4 steps over the flight.
+
     Returns:
         FlightResult with samples ordered from take-off to touch-down.
     """

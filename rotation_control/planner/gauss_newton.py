@@ -58,6 +58,7 @@ def solve_gauss_newton(problem, x0=None, penalties=PENALTIES, max_inner=40, tole
         tolerance: relative cost decrease below which an inner solve stops.
         damping: Tikhonov term of each step, relative to the column norms of J (keeps the
             normal equations regular where a variable has no effect).
+
     Returns:
         TrajectorySolution; ``converged`` is True if the last inner solve met `tolerance`.
     """

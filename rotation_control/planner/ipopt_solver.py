@@ -36,8 +36,10 @@ def _structure_key(problem):
 
 
 def _knot_rate(problem, backend):
-    """Eq. 9 at one time point as an SX Function (y, samples, contacts) -> y_dot, mapped over the
-    m steps and over the m + 1 knots."""
+    """Eq. 9 at one time point as an SX Function (y, samples, contacts) -> y_dot.
+
+    Mapped over the m steps and over the m + 1 knots.
+    """
     ca = backend.ca
     n = problem.n_contacts
     y, samples = ca.SX.sym('y', STATE_SIZE, 1), ca.SX.sym('samples', 3 * n + 6, 1)

@@ -20,8 +20,10 @@ from rotation_control.planner.flight_spec import Body, PoseEllipsoid
 
 
 def feet_geometry(robot, q):
-    """Per foot with box geometry, in the order of the config's ``feet``: (side, contact
-    geometry, its world placement ``pin.SE3``) at configuration q."""
+    """Per foot with box geometry, in the order of the config's ``feet``.
+
+    (side, contact geometry, its world placement ``pin.SE3``) at configuration q.
+    """
     import pinocchio as pin
     pin.forwardKinematics(robot.model, robot.data, q)
     feet = []
@@ -63,8 +65,11 @@ def body_from_robot(robot, pose_names):
 
 
 def leg_capacity(robot, pose_name):
-    """Per leg at the stance pose: max vertical GRF [N] its joint torques allow (tau = J^T f) and
-    max foot-to-base vertical speed [m/s] its joint speed limits allow, with the limiting joint."""
+    """Per leg at the stance pose.
+
+    Max vertical GRF [N] its joint torques allow (tau = J^T f) and max foot-to-base vertical speed
+    [m/s] its joint speed limits allow, with the limiting joint.
+    """
     import pinocchio as pin
     q = robot.standing_configuration(pose_name)
     pin.computeJointJacobians(robot.model, robot.data, q)

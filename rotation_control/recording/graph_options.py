@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""``record:=PATH.mcap`` and ``view:=true`` on every graph: the arguments and the recorder
-process that :class:`rotation_control.launch_graph.Graph` adds to each graph file's own.
+"""``record:=PATH.mcap`` and ``view:=true`` on every graph.
+
+The arguments and the recorder process that :class:`rotation_control.launch_graph.Graph` adds to
+each graph file's own.
 
 Declared here once instead of in each ``config/graphs/*.yaml``, so a new graph has them too.
 A graph file may declare an argument of the same name itself; then its own stays.
@@ -28,8 +30,10 @@ def _on(value):
 
 
 def processes(graph, values, specs=()):
-    """The recorder's ProcessSpec when `values` ask to record or view, else []; the
-    hardware_interface of `specs` (the graph's own processes) then waits for its subscription."""
+    """The recorder's ProcessSpec when `values` ask to record or view, else [].
+
+    The hardware_interface of `specs` (the graph's own processes) then waits for its subscription.
+    """
     from rotation_control.launch_graph import ProcessSpec
     record, view = str(values.get('record') or ''), _on(values.get('view', False))
     if not record and not view:

@@ -1,7 +1,8 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The Foxglove layout of ``config/foxglove/rotation_control.json``, built with foxglove-sdk's
-``foxglove.layouts`` (so it is a layout Foxglove's own schema accepts).
+"""The Foxglove layout of ``config/foxglove/rotation_control.json``.
+
+Built with foxglove-sdk's ``foxglove.layouts`` (so it is a layout Foxglove's own schema accepts).
 
 Left: the 3D scene in ``odom`` (REP-105), the robot of ``/robot_description`` placed by ``/tf``,
 the contact-force arrows of ``/contact_markers`` (red: used by the QP, grey: touching only), the
@@ -27,7 +28,7 @@ def build():
         follow_tf='base_link', fixed_frame='odom', follow_mode='follow-position',
         layers={'grid': fl.BaseRendererGridLayerSettings(),
                 'robot': fl.BaseRendererUrdfLayerSettings(source_type='topic',
-                                                           topic='/robot_description')},
+                                                          topic='/robot_description')},
         topics={'/contact_markers': fl.BaseRendererRosMarkerTopicSettings(visible=True)}))
     excursion = fl.PlotPanel(title='excursion phi vs target [rad]', config=fl.PlotConfig(paths=[
         series('/rotation_indices/excursion.vector.y', 'phi_y'),

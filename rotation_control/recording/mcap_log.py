@@ -1,7 +1,8 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""A run log (the arrays of :mod:`rotation_control.runlog`) rebuilt from an MCAP recording, so
-what reads ``.npz`` logs (``rotation-control report``, the roll's figures) reads recordings too.
+"""A run log (the arrays of :mod:`rotation_control.runlog`) rebuilt from an MCAP recording.
+
+So what reads ``.npz`` logs (``rotation-control report``, the roll's figures) reads recordings too.
 
 From a recording of ``run --mcap`` or of a graph (``record:=``): one tick per distinct
 ``/joint_states`` stamp; ``q`` from ``/odom`` (base pose) and the joint positions, ``v`` from
@@ -134,9 +135,11 @@ def load_mcap_run(path):
 
 
 def _contact_names(path, topics):
-    """Candidate contact names: the channels ``/contact_forces/<name>`` (every one is
-    registered, also those that never touched), in the order of ``/active_contacts``'
-    candidates where that is known."""
+    """Candidate contact names.
+
+    The channels ``/contact_forces/<name>`` (every one is registered, also those that never
+    touched), in the order of ``/active_contacts``' candidates where that is known.
+    """
     from mcap.reader import make_reader
     with open(path, 'rb') as f:
         summary = make_reader(f).get_summary()

@@ -31,6 +31,7 @@ class RunRecording:
         self.started = False
 
     def __call__(self, runner, state):
+        """Write the runner's last tick as messages."""
         values = {key: series[-1] for key, series in runner.recorder.series.items()}
         t_ns = int(round(float(values['t']) * 1e9))
         messages = [] if self.started else self.topics.start(t_ns, runner.meta.get('behavior'))
@@ -45,4 +46,3 @@ class RunRecording:
         """Flush and close every sink (an MCAP file is then complete)."""
         for sink in self.sinks:
             sink.close()
-

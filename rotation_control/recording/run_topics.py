@@ -27,7 +27,7 @@ Frames follow REP-105: ``odom`` is the world (z up), the base is the URDF's root
 wrench is in ``odom``: the simulator's world force f [N] on the geometry, acting at its lowest
 point p, and the moment p x f about the odom origin [N m]. An arrow's length is the force over
 the robot's weight times the robot's span in its first pose (so it scales with the robot).
-"""
+"""  # noqa: E501 (a Markdown table: its rows cannot wrap)
 import json
 import xml.etree.ElementTree as ET
 
@@ -144,8 +144,10 @@ class RunTopics:
         return out
 
     def start(self, t_ns, behavior=None):
-        """[(topic, message)] published once at the start: description, static transforms,
-        the behavior's name."""
+        """[(topic, message)] published once at the start.
+
+        Description, static transforms, the behavior's name.
+        """
         out = [('/behavior/phase', {'data': json.dumps(
             {'behavior': behavior, 'phase': behavior, 'targets': {}})})]
         if self.publish_description:

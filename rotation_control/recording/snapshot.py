@@ -1,8 +1,10 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""A still of a recording as the layout shows it: the robot (MuJoCo, offscreen) with its
-contact-force arrows beside the excursion against its target and the contact timeline, all
-read back from the ``.mcap`` (:func:`load_mcap_run`), not from the run.
+"""A still of a recording as the layout shows it.
+
+The robot (MuJoCo, offscreen) with its contact-force arrows beside the excursion against its target
+and the contact timeline, all read back from the ``.mcap`` (:func:`load_mcap_run`), not from the
+run.
 
 ``python -m rotation_control.recording.snapshot REC.mcap OUT.png [--t S]`` (docs/recording.md's
 screenshot is made so).
@@ -86,6 +88,7 @@ def _arrows(scene, robot, log, i):
 
 
 def main(argv=None):
+    """Run the command line `argv` (default: sys.argv[1:])."""
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument('mcap')
     parser.add_argument('out')

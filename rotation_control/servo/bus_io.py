@@ -59,7 +59,8 @@ class Port(sdk.PortHandler):
 
         The SDK polls this in a loop until its timeout; waiting in select() instead of spinning
         returns as soon as bytes arrive and leaves the CPU to others (the emulator, the
-        controller) meanwhile."""
+        controller) meanwhile.
+        """
         select.select([self.ser.fileno()], [], [], POLL_WAIT)
         return self.ser.read(length)
 

@@ -35,8 +35,11 @@ class CommandError(ServoError):
 
 @dataclass(frozen=True)
 class Command:
-    """Joint torques `tau` [N·m]; goal angles `q` [rad], rates `v` [rad/s], stiffness `kp`
-    [N·m/rad] and damping `kd` [N·m·s/rad], each shape (n,) or None."""
+    """Joint torques `tau` [N·m].
+
+    Goal angles `q` [rad], rates `v` [rad/s], stiffness `kp` [N·m/rad] and damping `kd`
+    [N·m·s/rad], each shape (n,) or None.
+    """
 
     tau: np.ndarray
     q: np.ndarray = None
@@ -97,8 +100,11 @@ def _check_gains(kp, kd, joints):
 
 
 def servo_goal_angles(command, n=None):
-    """The Goal Position angles [rad] of `command`: q + kd v / kp where a joint has a stiffness
-    and a rate target (the servo's loop has no velocity input), else q."""
+    """The Goal Position angles [rad] of `command`.
+
+    Q + kd v / kp where a joint has a stiffness and a rate target (the servo's loop has no velocity
+    input), else q.
+    """
     n = len(command.tau) if n is None else n
     _check_vector(command.q, 'q', n)
     q = np.asarray(command.q, dtype=float)
@@ -129,7 +135,8 @@ def encode_positions(tau, q, present_ticks, joints):
     Current-based position joints get goal angle `q` [rad] and, as the loop's current limit, the
     current of their stall torque (the loop's own output is the torque; see the module doc);
     current-mode joints get their torque `tau` and their present position (ignored by the servo
-    in that mode). Goal Velocity and the profile are 0 (no profile)."""
+    in that mode). Goal Velocity and the profile are 0 (no profile).
+    """
     out = {}
     for k, j in enumerate(joints):
         if j.mode == OperatingMode.CURRENT_BASED_POSITION:
@@ -142,8 +149,10 @@ def encode_positions(tau, q, present_ticks, joints):
 
 
 def encode_gains(kp, kd, joints):
-    """{id: 6 bytes of Position D, I and P Gain} (addresses 80..85; I = 0) for stiffness `kp`
-    [N·m/rad] and damping `kd` [N·m·s/rad]."""
+    """{id: 6 bytes of Position D, I and P Gain}.
+
+    (addresses 80..85; I = 0) for stiffness `kp` [N·m/rad] and damping `kd` [N·m·s/rad].
+    """
     return {j.id: le(units.damping_to_d_gain(d, j.model), 2) + le(0, 2)
             + le(units.stiffness_to_p_gain(p, j.model), 2) for j, p, d in zip(joints, kp, kd)}
 

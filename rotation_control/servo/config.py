@@ -104,7 +104,8 @@ def load_bus_config(path='servos.yaml', models=None, port=None, baudrate=None):
     """Read and validate the servo config; return a :class:`BusConfig`.
 
     `port` and `baudrate` [bit/s], when given, override the file's (e.g. from a launch
-    parameter, or to point the driver at the emulator's link)."""
+    parameter, or to point the driver at the emulator's link).
+    """
     data, where = load_yaml(path)
     data = dict(data, **{k: v for k, v in (('port', port), ('baudrate', baudrate)) if v})
     where = str(where)

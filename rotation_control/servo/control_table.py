@@ -15,9 +15,11 @@ from rotation_control.errors import ConfigError, unknown_choice
 
 @dataclass(frozen=True)
 class Item:
-    """One control-table entry: `address`, `size` in bytes, `access` 'R' or 'RW', `initial`
-    value, `signed`, `unit` (as the e-Manual gives it, or '') and `eeprom` (writable only with
-    torque off)."""
+    """One control-table entry.
+
+    `address`, `size` in bytes, `access` 'R' or 'RW', `initial` value, `signed`, `unit` (as the
+    e-Manual gives it, or '') and `eeprom` (writable only with torque off).
+    """
 
     name: str
     address: int

@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The servo-bus driver: bring-up as a lifecycle, one read and one write per control tick, and
-fault handling that keeps running.
+"""The servo-bus driver.
+
+Bring-up as a lifecycle, one read and one write per control tick, and fault handling that keeps
+running.
 
 Lifecycle (the ROS lifecycle node maps its transitions onto these): :meth:`configure` opens the
 port, pings every servo, checks model number and firmware, writes operating mode, current limit
@@ -52,8 +54,11 @@ class State(enum.Enum):
 
 @dataclass(frozen=True)
 class JointReading:
-    """Joint state read in one tick: `q` [rad], `v` [rad/s], `tau` [N·m], shape (n,) each, in
-    configuration order; `t` [s] on the driver's clock."""
+    """Joint state read in one tick.
+
+    `q` [rad], `v` [rad/s], `tau` [N·m], shape (n,) each, in configuration order; `t` [s] on the
+    driver's clock.
+    """
 
     t: float
     q: np.ndarray
@@ -63,8 +68,11 @@ class JointReading:
 
 @dataclass(frozen=True)
 class TickResult:
-    """Outcome of one tick: the reading (None if the bus failed), whether the command was
-    written, and why not (`reason`: a CommandError reason, 'safe_state', 'bus' or 'no_command')."""
+    """Outcome of one tick.
+
+    The reading (None if the bus failed), whether the command was written, and why not (`reason`: a
+    CommandError reason, 'safe_state', 'bus' or 'no_command').
+    """
 
     reading: JointReading
     written: bool
@@ -246,8 +254,11 @@ class ServoDriver:
 
     # ----- per tick --------------------------------------------------------------------------
     def tick(self, command=None):
-        """One control period: read the joints, check hardware errors now and then, write
-        `command` (a Command, or None to only read). Never raises on bus faults."""
+        """One control period.
+
+        Read the joints, check hardware errors now and then, write `command` (a Command, or None to
+        only read). Never raises on bus faults.
+        """
         self._require(State.ACTIVE, State.SAFE, action='tick')
         self._ticks += 1
         self.counters['ticks'] += 1
@@ -341,15 +352,18 @@ class ServoDriver:
                 self._retrying(lambda: self.bus.sync_write(102, 18, payload))
             else:
                 self._retrying(lambda: self.bus.sync_write(102, 2, encode_currents(tau,
-                                                                                    self.joints)))
+                                                                                   self.joints)))
         except TransferError as exc:
             return self._failed_tick(exc.kind)
         self.counters['commands_written'] += 1
         return TickResult(self.reading, True)
 
     def _write_gains(self, kp, kd):
-        """Position D, I (0) and P Gain of the current-based position joints, when they differ
-        from those last written (RAM items: written with torque on, lost at a reboot)."""
+        """Position D, I (0) and P Gain of the current-based position joints.
+
+        When they differ from those last written (RAM items: written with torque on, lost at a
+        reboot).
+        """
         written = self._gains_written
         if (written is not None and np.array_equal(written[0], kp)
                 and np.array_equal(written[1], kd)):
@@ -429,8 +443,11 @@ class ServoDriver:
         return True
 
     def _recover(self):
-        """In the safe state with a working bus: re-apply it, reboot faulted servos, and after
-        `fault_ticks` good ticks bring the servos back up from their present positions."""
+        """In the safe state with a working bus.
+
+        Re-apply it, reboot faulted servos, and after `fault_ticks` good ticks bring the servos
+        back up from their present positions.
+        """
         if self._safe_pending:
             self._apply_safe_state()
             return
@@ -469,9 +486,11 @@ class ServoDriver:
 
     # ----- diagnostics -----------------------------------------------------------------------
     def status(self):
-        """Plain-data status for /diagnostics: state, `level` ('ok', 'warn', 'error'; see
-        :meth:`_level`), counters since start, the last `warn_window`'s faults, hardware errors
-        by servo, the last error, warnings."""
+        """Plain-data status for /diagnostics.
+
+        State, `level` ('ok', 'warn', 'error'; see :meth:`_level`), counters since start, the last
+        `warn_window`'s faults, hardware errors by servo, the last error, warnings.
+        """
         return {
             'state': self.state.value,
             'level': self._level(),
@@ -498,18 +517,23 @@ class ServoDriver:
             self._recent.popleft()
 
     def recent_faults(self):
-        """Failed ticks, refused commands and retried transfers of the last `warn_window` s,
-        by kind."""
+        """Failed ticks, refused commands and retried transfers of the last `warn_window` s.
+
+        By kind.
+        """
         self._forget_before(self.clock() - self.settings.warn_window)
         return dict(collections.Counter(kind for _, kind in self._recent))
 
     def _level(self):
-        """'error' in the safe state; 'warn' with warnings, after a hardware error (until the
-        driver is made again), for `warn_window` after a failed tick or a refused command, and
-        while more than `warn_retries` retried transfers fall within that window; else 'ok'.
+        """'error' in the safe state.
+
+        'warn' with warnings, after a hardware error (until the driver is made again), for
+        `warn_window` after a failed tick or a refused command, and while more than `warn_retries`
+        retried transfers fall within that window; else 'ok'.
 
         A transfer that one retry recovered leaves the tick intact (it is counted): a bus that
-        drops a reply now and then is healthy, one that does it every second is not."""
+        drops a reply now and then is healthy, one that does it every second is not.
+        """
         if self.state == State.SAFE:
             return 'error'
         recent = self.recent_faults()

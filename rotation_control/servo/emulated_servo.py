@@ -63,7 +63,8 @@ class EmulatedServo:
     def raise_hardware_error(self, bits, persistent=False):
         """Set Hardware Error Status bits; a bit in Shutdown(63) turns torque off.
 
-        A `persistent` error comes back after a reboot (the fault is still there)."""
+        A `persistent` error comes back after a reboot (the fault is still there).
+        """
         bits = HardwareError(bits)
         self.set('hardware_error_status', self.hardware_error | bits)
         if persistent:

@@ -32,8 +32,10 @@ GOALS = (TABLE['goal_current'].address,
 
 
 def _writes_goals(instruction, packet):
-    """True if a Sync or Bulk Write touches the goal items (current .. position): the command
-    of a control tick. Other writes (torque enable, modes) take no simulated time."""
+    """True if a Sync or Bulk Write touches the goal items (current .. position).
+
+    The command of a control tick. Other writes (torque enable, modes) take no simulated time.
+    """
     p = packet.params
     if instruction == Instruction.SYNC_WRITE:
         blocks = [(from_le(p[:2]), from_le(p[2:4]))] if len(p) >= 4 else []
@@ -49,7 +51,8 @@ def _writes_goals(instruction, packet):
 class Reply:
     """Wire bytes one servo sends back (`servo_id`), after `delay` [s] of return delay.
 
-    A Fast Sync/Bulk Read reply is one packet from a chain of servos, `chain` (IDs)."""
+    A Fast Sync/Bulk Read reply is one packet from a chain of servos, `chain` (IDs).
+    """
 
     servo_id: int
     data: bytes
@@ -123,8 +126,10 @@ class ServoBus:
             self.servos[servo_id].raise_hardware_error(FAULT_NAMES[kind], persistent)
 
     def clear_persistent_errors(self, servo_id=None):
-        """The cause of persistent hardware errors went away (of `servo_id`, or of every
-        servo): the next reboot clears them."""
+        """The cause of persistent hardware errors went away (of `servo_id`, or of every servo).
+
+        The next reboot clears them.
+        """
         with self.lock:
             for i, servo in self.servos.items():
                 if servo_id is None or i == servo_id:
@@ -139,7 +144,8 @@ class ServoBus:
     def handle(self, packet, line_baud=0):
         """Execute one instruction packet; return the list of :class:`Reply` to send.
 
-        With `line_baud` [bit/s] known, servos whose Baud Rate(8) differs do not hear it."""
+        With `line_baud` [bit/s] known, servos whose Baud Rate(8) differs do not hear it.
+        """
         with self.lock:
             self.log.append(packet)
             self._on_line = {i: s for i, s in self.servos.items()
@@ -155,8 +161,10 @@ class ServoBus:
             return [r for r in (self._fault(r) for r in replies) if r is not None]
 
     def step_physics(self):
-        """After the replies to a Sync or Bulk Write went out: apply the servos' torques and
-        advance the physics one control period."""
+        """After the replies to a Sync or Bulk Write went out.
+
+        Apply the servos' torques and advance the physics one control period.
+        """
         with self.lock:
             if self._step_pending:
                 self._step_pending = False
@@ -177,8 +185,10 @@ class ServoBus:
         return handler(packet)
 
     def _count_refused(self, error):
-        """Count a write a servo refused (a goal beyond its limit, a bad value: what no
-        driver should send)."""
+        """Count a write a servo refused.
+
+        A goal beyond its limit, a bad value: what no driver should send.
+        """
         if error:
             self.refused[StatusError(error).name] += 1
 
@@ -260,7 +270,8 @@ class ServoBus:
         """One combined status packet for (servo, address, length) requests, or none.
 
         Each servo appends ERR, ID, data and the CRC of the packet so far; the last CRC is the
-        packet's. The length field counts the whole chain; there is no byte stuffing."""
+        packet's. The length field counts the whole chain; there is no byte stuffing.
+        """
         servos = [self._on_line.get(sid) for sid, _, _ in requests]
         if not requests or any(s is None or s.firmware < s.model.fast_read_firmware
                                for s in servos):
@@ -308,12 +319,15 @@ class ServoBus:
 
         Current mode: the Goal Current. Current-based position mode: the position loop
         (:meth:`position_loop`) at the joint state `state`, {joint: (q [rad], v [rad/s])}, or,
-        without one, at the Present Position and Present Velocity."""
+        without one, at the Present Position and Present Velocity.
+        """
         return self.torque_law()(state)
 
     def torque_law(self):
-        """The servos' torques as a function of the joint state (see :meth:`joint_torques`),
-        with the registers read now: they hold still within one control period."""
+        """The servos' torques as a function of the joint state (see :meth:`joint_torques`).
+
+        With the registers read now: they hold still within one control period.
+        """
         loops, fixed = [], {}
         for servo_id, joint in self.joints.items():
             servo = self.servos[servo_id]
@@ -346,12 +360,14 @@ class ServoBus:
 
     @staticmethod
     def position_loop(joint, goal, kp, kd, limit, ticks, rate):
-        """Torque [N·m] of current-based position mode at encoder angle `ticks` turning at
-        `rate` [ticks/s]: current = kp e - kd rate, e = `goal` - ticks, clipped to `limit`
-        (|Goal Current|, the mode's current limit), with kp = P/128 [counts/tick] and
-        kd = D/16 * 1 ms (the D term acts on the error's rate in ticks per ms). Our model of
-        the servo's PD loop, run at every physics substep (the servo's loop is far faster than
-        the bus); the Position I Gain is not modelled."""
+        """Torque [N·m] of current-based position mode (our model of the servo's PD loop).
+
+        At encoder angle `ticks` turning at `rate` [ticks/s]: current = kp e - kd rate, e = `goal`
+        - ticks, clipped to `limit` (|Goal Current|, the mode's current limit), with kp = P/128
+        [counts/tick] and kd = D/16 * 1 ms (the D term acts on the error's rate in ticks per ms).
+        Our model of the servo's PD loop, run at every physics substep (the servo's loop is far
+        faster than the bus); the Position I Gain is not modelled.
+        """
         counts = kp * (goal - ticks) - kd * rate
         counts = max(-limit, min(limit, counts))
         return units.current_to_torque(counts, joint.model, joint.direction)

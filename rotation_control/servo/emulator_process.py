@@ -76,8 +76,10 @@ class EmulatorProcess:
         self.path = None
 
     def start(self, timeout=60.0):
-        """Start the child and wait until its pty is served (a JIT-compiled simulator may take
-        a while to warm up)."""
+        """Start the child and wait until its pty is served.
+
+        A JIT-compiled simulator may take a while to warm up.
+        """
         ctx = multiprocessing.get_context('fork')
         self.conn, child = ctx.Pipe()
         self.process = ctx.Process(target=_serve, args=(child, self.options), daemon=True)
@@ -93,9 +95,11 @@ class EmulatorProcess:
         return self
 
     def call(self, target, method, *args, **kwargs):
-        """Run ``target.method(*args, **kwargs)`` in the child ('bus', 'link', 'physics' or
-        'servo' with ``servo_id=``); return its result (or the attribute's value, if it is not
-        callable) or raise ServoError with the child's traceback."""
+        """Run ``target.method(*args, **kwargs)`` in the child.
+
+        ('bus', 'link', 'physics' or 'servo' with ``servo_id=``); return its result (or the
+        attribute's value, if it is not callable) or raise ServoError with the child's traceback.
+        """
         self.conn.send((target, method, args, kwargs))
         status, value = self.conn.recv()
         if status != 'ok':

@@ -39,8 +39,10 @@ class RecordingPhysics:
         self._write()
 
     def apply_law(self, law):
-        """Step the physics with servos closing their own loop (see the wrapped physics), then
-        record the new state."""
+        """Step the physics with servos closing their own loop (see the wrapped physics).
+
+        Then record the new state.
+        """
         self.physics.apply_law(law)
         self.steps += 1
         self._write()

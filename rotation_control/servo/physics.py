@@ -15,8 +15,10 @@ from rotation_control.errors import ConfigError, ServoError
 
 
 class StaticPhysics:
-    """Joints held where they are; the applied torque is reported back. Tests move joints with
-    :meth:`set_position`."""
+    """Joints held where they are; the applied torque is reported back.
+
+    Tests move joints with :meth:`set_position`.
+    """
 
     def __init__(self, joint_names, q0=None):
         self.q = {n: 0.0 for n in joint_names}
@@ -70,10 +72,12 @@ class SimulatorPhysics:
         self.backend.step(self.tau)
 
     def snapshot(self):
-        """The simulated robot now, as plain data: time `t` [s], base pose `base` (p, quat x y z
-        w), CM `com` [m], joint angles `q` [rad] and torques `tau` [N·m] of the last step, in
-        ``robot.joint_names`` order, and the names of the contact geometries `touching` the
-        ground."""
+        """The simulated robot now, as plain data.
+
+        Time `t` [s], base pose `base` (p, quat x y z w), CM `com` [m], joint angles `q` [rad] and
+        torques `tau` [N·m] of the last step, in ``robot.joint_names`` order, and the names of the
+        contact geometries `touching` the ground.
+        """
         import pinocchio as pin
         state = self.backend.state()
         robot = self.backend.robot
@@ -85,10 +89,12 @@ class SimulatorPhysics:
                 'touching': [n for n, t in zip(contacts.names, contacts.touching) if t]}
 
     def apply_law(self, law):
-        """Step one control period with the torques `law(state)` of the joint state, state =
-        {joint: (q [rad], v [rad/s])} -> {joint: torque [N·m]} (others 0): servos closing their
-        own loop. A backend whose ``step`` takes ``feedback`` (MuJoCo) evaluates it at every
-        physics substep; others (the LCP simulator, one step per period) once, at the start."""
+        """Step one control period with the torques `law(state)` of the joint state.
+
+        State = {joint: (q [rad], v [rad/s])} -> {joint: torque [N·m]} (others 0): servos closing
+        their own loop. A backend whose ``step`` takes ``feedback`` (MuJoCo) evaluates it at every
+        physics substep; others (the LCP simulator, one step per period) once, at the start.
+        """
         names, index = self.names, {n: k for k, n in enumerate(self.names)}
 
         def feedback(q, v):
@@ -122,7 +128,8 @@ def make_physics(kind, joint_names, control_dt=None, robot_config='humanoid.yaml
     `control_dt` [s] is the period one bus write advances the simulator by (default: the
     stack's control period, ``rotation_control.sim.backend.DEFAULT_CONTROL_DT``). A simulator
     starts at rest in the named `pose` of the robot config, base upright and the lowest point
-    on the ground (``RobotModel.standing_configuration``)."""
+    on the ground (``RobotModel.standing_configuration``).
+    """
     if kind in (None, 'static'):
         return StaticPhysics(joint_names)
     if kind in ('mujoco', 'lcp'):

@@ -49,8 +49,11 @@ class TickBytes:
 
 
 def tick_bytes(n, fast=True, position_mode=False):
-    """Bytes of one tick for `n` servos: one read of present current..position and one write
-    (Goal Current, or Goal Current..Goal Position in current-based position mode)."""
+    """Bytes of one tick for `n` servos.
+
+    One read of present current..position and one write (Goal Current, or Goal Current..Goal
+    Position in current-based position mode).
+    """
     length = READ_BLOCK[1]
     write = (POSITION_WRITE_BLOCK if position_mode else CURRENT_WRITE_BLOCK)[1]
     if fast:

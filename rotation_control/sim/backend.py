@@ -34,8 +34,11 @@ def actuator_torque(robot, tau):
 
 
 def actuator_output(robot, command, omega):
-    """The torque [N m] the joints' actuators give for `command` (from :func:`actuator_torque`)
-    at joint speeds `omega` [rad/s]: the torque-speed envelope of model/actuator.py."""
+    """The torque [N m] the joints' actuators give for `command`.
+
+    (from :func:`actuator_torque`) at joint speeds `omega` [rad/s]: the torque-speed envelope of
+    model/actuator.py.
+    """
     return robot.actuators.clip(command, omega)
 
 

@@ -147,8 +147,10 @@ class MujocoBackend(SimBackend):
         return SimState(t=float(self.data.time), q=q, v=self.v_from_qvel(q, self.data.qvel))
 
     def applied_torque(self):
-        """Joint torques [N m] the actuators gave in the last step (through the envelope), mean
-        over its physics substeps, shape (na,)."""
+        """Joint torques [N m] the actuators gave in the last step (through the envelope).
+
+        Mean over its physics substeps, shape (na,).
+        """
         return self._applied.copy()
 
     def contact_forces(self):

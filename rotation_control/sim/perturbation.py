@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""A perturbation of the simulated plant, drawn from a spec and applied the same way in every
-simulator (MuJoCo and our LCP simulator); docs/perturbations.md for users.
+"""A perturbation of the simulated plant.
+
+Drawn from a spec and applied the same way in every simulator (MuJoCo and our LCP simulator);
+docs/perturbations.md for users.
 
 :meth:`Perturbation.realize` draws the random values of a
 :class:`rotation_control.sim.perturbation_spec.PerturbationSpec` for one robot; then
@@ -76,8 +78,11 @@ class Perturbation:
 
     @classmethod
     def realize(cls, spec, robot, seed=0):
-        """Draw `spec` (anything :meth:`PerturbationSpec.parse` takes) for `robot`; random entries
-        without a seed take `seed`. Raises PerturbationError for unknown joints or links."""
+        """Draw `spec` (anything :meth:`PerturbationSpec.parse` takes) for `robot`.
+
+        Random entries without a seed take `seed`. Raises PerturbationError for unknown joints or
+        links.
+        """
         spec = PerturbationSpec.parse(spec).with_default_seeds(seed).check(robot)
         d = spec.data
         offsets = np.zeros(robot.na)
@@ -117,8 +122,11 @@ class Perturbation:
         return not self.spec
 
     def plant_robot(self, robot):
-        """The robot model the simulator is built from: `robot` with the scaled friction and
-        link masses (a copy; `robot` itself, the controller's model, is left nominal)."""
+        """The robot model the simulator is built from.
+
+        `robot` with the scaled friction and link masses (a copy; `robot` itself, the controller's
+        model, is left nominal).
+        """
         if self.friction_scale == 1.0 and not self.link_mass_scale:
             return robot
         plant = copy.copy(robot)
@@ -128,8 +136,11 @@ class Perturbation:
         return plant
 
     def initial_state(self, robot, q, v=None):
-        """(q, v) perturbed: joint offsets (within the limits), joint-rate noise, and the base
-        moved vertically to keep the lowest contact point's clearance above the terrain."""
+        """(q, v) perturbed.
+
+        Joint offsets (within the limits), joint-rate noise, and the base moved vertically to keep
+        the lowest contact point's clearance above the terrain.
+        """
         q = np.array(q, dtype=float)
         v = np.zeros(robot.nv) if v is None else np.array(v, dtype=float)
         if not (np.any(self.joint_offsets) or self.terrain is not None):
@@ -148,8 +159,11 @@ class Perturbation:
         return q, v
 
     def make_backend(self, sim, robot, control_dt=DEFAULT_CONTROL_DT):
-        """The perturbed plant: simulator `sim` (mujoco | lcp) of :meth:`plant_robot`, with the
-        terrain, behind a :class:`PerturbedBackend` that perturbs its resets and pushes it."""
+        """The perturbed plant.
+
+        Simulator `sim` (mujoco | lcp) of :meth:`plant_robot`, with the terrain, behind a
+        :class:`PerturbedBackend` that perturbs its resets and pushes it.
+        """
         from rotation_control.sim import make_backend
         plant = self.plant_robot(robot)
         if self.terrain is None:
@@ -164,8 +178,11 @@ class Perturbation:
 
     # -- records -------------------------------------------------------------------------------
     def meta(self, robot):
-        """JSON-able record for a run log's ``meta['perturbation']``: the spec with its seeds
-        (``spec``, valid as `--perturb` text to repeat the run) and what was drawn."""
+        """JSON-able record for a run log's ``meta['perturbation']``.
+
+        The spec with its seeds (``spec``, valid as `--perturb` text to repeat the run) and what
+        was drawn.
+        """
         drawn = {}
         if 'joint_offsets' in self.spec.data:
             drawn['joint_offsets_rad'] = dict(zip(robot.joint_names,

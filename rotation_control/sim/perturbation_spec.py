@@ -131,8 +131,10 @@ class PerturbationSpec:
         return PerturbationSpec(data, self.source)
 
     def for_trial(self, trial, base_seed=0):
-        """The spec of sweep trial `trial`: each random entry's seed (`base_seed` where none is
-        given) plus `trial`."""
+        """The spec of sweep trial `trial`.
+
+        Each random entry's seed (`base_seed` where none is given) plus `trial`.
+        """
         spec = self.with_default_seeds(base_seed)
         data = spec.data
         for name in spec.random_entries():
@@ -177,8 +179,11 @@ class PerturbationSpec:
 
 
 def check_argument(value, values):
-    """Launch-argument check of ``perturb:=`` (config/graphs/sim_roll.yaml): the spec parses and
-    names only joints and links of the graph's ``robot``; raises PerturbationError."""
+    """Launch-argument check of ``perturb:=`` (config/graphs/sim_roll.yaml).
+
+    The spec parses and names only joints and links of the graph's ``robot``; raises
+    PerturbationError.
+    """
     from rotation_control.model import RobotModel
     PerturbationSpec.parse(value).check(RobotModel.load(values.get('robot', 'humanoid.yaml')))
 

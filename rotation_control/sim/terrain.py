@@ -125,8 +125,10 @@ class Terrain:
         return tuple(item for item in self.items if isinstance(item, kind))
 
     def surface_height(self, x, y):
-        """Height [m] of the highest solid surface above (x, y) (a vertical line from above);
-        -inf where no item lies under it (beyond a heightfield, beside a box, no plane)."""
+        """Height [m] of the highest solid surface above (x, y) (a vertical line from above).
+
+        -inf where no item lies under it (beyond a heightfield, beside a box, no plane).
+        """
         return max((_item_height(item, x, y) for item in self.items), default=-np.inf)
 
 

@@ -36,8 +36,10 @@ def connect(port, timeout):
 
 
 def receive_topic(port, topic, timeout, want=1):
-    """(advertised channels {topic: channel}, [(log time ns, decoded message)]) of `want`
-    messages of `topic`, from the live view on `port`."""
+    """`want` messages of `topic` from the live view on `port`.
+
+    Returns (advertised channels {topic: channel}, [(log time ns, decoded message)]).
+    """
     from rosbags.typesys import Stores, get_typestore, get_types_from_msg
     deadline = time.monotonic() + timeout
     channels, messages, sub_id = {}, [], 7

@@ -157,8 +157,11 @@ class Probe:
         self.pubs[key].publish(msg)
 
     def close(self):
-        """Stop spinning, then shut the context down. In that order: shutting the context down
-        while the thread waits in the executor once hung rclpy's logging teardown for good."""
+        """Stop spinning, then shut the context down.
+
+        In that order: shutting the context down while the thread waits in the executor once hung
+        rclpy's logging teardown for good.
+        """
         self._stop.set()
         self.thread.join(timeout=2)
         self.executor.shutdown(timeout_sec=1.0)
@@ -167,8 +170,10 @@ class Probe:
 
 
 def _deep(qos):
-    """`qos` with a reader history deep enough that a probe slower than the graph (its
-    Python thread falls behind a fast lockstep graph) still records every message."""
+    """`qos` with a reader history deep enough that a probe slower than the graph.
+
+    (its Python thread falls behind a fast lockstep graph) still records every message.
+    """
     from rclpy.qos import DurabilityPolicy, QoSProfile
     if qos.durability == DurabilityPolicy.TRANSIENT_LOCAL:
         return qos

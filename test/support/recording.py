@@ -14,8 +14,11 @@ import yaml
 
 
 def read_layout(path):
-    """(header, {topic: (schema name, schema encoding, schema text, message encoding,
-    metadata)}) of an MCAP file, by mcap's stream reader."""
+    """The layout of an MCAP file, by mcap's stream reader.
+
+    Returns (header, {topic: (schema name, schema encoding, schema text, message encoding,
+    metadata)}).
+    """
     from mcap.records import Channel, Header, Schema
     from mcap.stream_reader import StreamReader
     header, schemas, topics = None, {}, {}
@@ -33,8 +36,11 @@ def read_layout(path):
 
 
 def read_all(path):
-    """{topic: [(log time ns, decoded message)]} of every message, decoded by rosbags with the
-    types of the file's own schemas; also {topic: msgtype}. Raises if any message fails."""
+    """{topic: [(log time ns, decoded message)]} of every message.
+
+    Decoded by rosbags with the types of the file's own schemas; also {topic: msgtype}. Raises if
+    any message fails.
+    """
     from rosbags.highlevel import AnyReader
     out, types = defaultdict(list), {}
     with AnyReader([Path(path)]) as reader:
@@ -50,8 +56,11 @@ def stamp_ns(msg):
 
 
 def check_layout(path):
-    """The rosbag2 MCAP layout: profile ros2, ros2msg schemas with their dependencies, cdr,
-    offered_qos_profiles on every channel, /robot_description transient local."""
+    """The rosbag2 MCAP layout.
+
+    Profile ros2, ros2msg schemas with their dependencies, cdr, offered_qos_profiles on every
+    channel, /robot_description transient local.
+    """
     header, topics = read_layout(path)
     assert header.profile == 'ros2'
     assert topics, 'no channels'

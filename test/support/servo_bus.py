@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The servo bus of the bring-up and fault tests: the emulator on a pty, its bus config and
-statistics."""
+"""The servo bus of the bring-up and fault tests.
+
+The emulator on a pty, its bus config and statistics.
+"""
 import json
 import sys
 
@@ -26,8 +28,11 @@ def read_lines(path):
 
 
 def servo_config(tmp):
-    """config/servos.yaml with a reply timeout for an emulator sharing 2 loaded cores with the
-    graph (the servos' 4 ms is for a USB adapter; the physics tests of the driver use 50 ms)."""
+    """A copy of config/servos.yaml with a reply timeout for an emulator on loaded cores.
+
+    The emulator shares 2 loaded cores with the graph (the servos' 4 ms is for a USB adapter; the
+    physics tests of the driver use 50 ms).
+    """
     import yaml
 
     from rotation_control.config_files import load_yaml
@@ -39,8 +44,11 @@ def servo_config(tmp):
 
 
 def start_emulator(procs, link, sim_stats, servos, timeout, *extra):
-    """Start the servo emulator with MuJoCo physics on pty `link` at RATE (standing pose,
-    statistics to `sim_stats`, bus config `servos`, `extra` arguments) and wait until it serves."""
+    """Start the servo emulator with MuJoCo physics on pty `link` at RATE.
+
+    (standing pose, statistics to `sim_stats`, bus config `servos`, `extra` arguments) and wait
+    until it serves.
+    """
     emulator = procs.start('emulator', [
         sys.executable, '-m', 'rotation_control.cli', 'servo-emulator', '--link', str(link),
         '--physics', 'mujoco', '--control-dt', repr(1.0 / RATE), '--pose', 'stand',

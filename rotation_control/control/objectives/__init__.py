@@ -16,8 +16,9 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Term:
-    """1/2 ||A x[cols] - b||^2_diag(w): A shape (r, len(cols)), b shape (r,), w shape (r,) or a
-    float (the same weight on every row).
+    """1/2 ||A x[cols] - b||^2_diag(w).
+
+    A shape (r, len(cols)), b shape (r,), w shape (r,) or a float (the same weight on every row).
 
     ``cols`` is a slice or an index array of the decision vector.
 

@@ -33,6 +33,7 @@ class BlendObjective:
         return ctx.joint_inertia * kp * (ra - rb), pose_torque(ctx, rb, None, kp, kd)
 
     def terms(self, ctx):
+        """The blend term on tau and gamma (none without a target)."""
         target = self.target(ctx)
         if target is None:
             return []

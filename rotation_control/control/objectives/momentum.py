@@ -28,8 +28,10 @@ class _MomentumObjective:
         self.kp, self.kd, self.weight = np.asarray(kp, float), np.asarray(kd, float), weight
 
     def target(self, ctx):
-        """b of the term's rows Ag[rows] a = b: the desired rate minus Ag_dot v (None when the
-        behavior sets no target for this half)."""
+        """b of the term's rows Ag[rows] a = b.
+
+        The desired rate minus Ag_dot v (None when the behavior sets no target for this half).
+        """
         if not self.active(ctx.targets):
             return None
         return self.desired_rate(ctx) - ctx.Ag_bias[self.rows]
@@ -49,6 +51,7 @@ class LinearMomentumObjective(_MomentumObjective):
 
     @staticmethod
     def active(targets):
+        """Whether `targets` set anything this half of the momentum tracks."""
         return targets.com is not None or targets.com_velocity is not None
 
     def desired_rate(self, ctx):
@@ -70,6 +73,7 @@ class AngularMomentumObjective(_MomentumObjective):
 
     @staticmethod
     def active(targets):
+        """Whether `targets` set anything this half of the momentum tracks."""
         return targets.excursion is not None or targets.angular_velocity is not None
 
     def desired_rate(self, ctx):

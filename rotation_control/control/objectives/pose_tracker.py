@@ -70,6 +70,7 @@ class PoseObjective:
         return pose_torque(ctx, t.pose, t.pose_velocity, kp, kd)
 
     def terms(self, ctx):
+        """The pose tracker's term on tau (none without a target)."""
         tau_d = self.target(ctx)
         if tau_d is None:
             return []

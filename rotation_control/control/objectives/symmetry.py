@@ -77,17 +77,22 @@ def _world_axis(model, data, joint_name):
 
 
 def pair_differences(q, v, pairs):
-    """(d, d_dot) of each pair: theta_l - s theta_r and its rate, from the full q and v (the
-    plain-numpy statement of what the compiled rows below compute; the tests check one with the
-    other)."""
+    """(d, d_dot) of each pair.
+
+    Theta_l - s theta_r and its rate, from the full q and v (the plain-numpy statement of what the
+    compiled rows below compute; the tests check one with the other).
+    """
     il, ir, s = pairs
     return q[7 + il] - s * q[7 + ir], v[6 + il] - s * v[6 + ir]
 
 
 @njit
 def _rows(q, v, joint_inertia, il, ir, s, kp, kd, nv):
-    """The rows of :meth:`SymmetryObjective.rows`, pair by pair (compiled: a control tick
-    builds them, and a dozen numpy calls cost more than the QP assembly they feed)."""
+    """The rows of :meth:`SymmetryObjective.rows`.
+
+    Pair by pair (compiled: a control tick builds them, and a dozen numpy calls cost more than the
+    QP assembly they feed).
+    """
     A = np.zeros((il.size, nv))
     b = np.empty(il.size)
     for k in range(il.size):
@@ -123,6 +128,7 @@ class SymmetryObjective:
         return _rows(ctx.q, ctx.v, ctx.joint_inertia, il, ir, s, self.kp, self.kd, ctx.robot.nv)
 
     def terms(self, ctx):
+        """The symmetry rows on a as one term (none without mirror pairs)."""
         A, b = self.rows(ctx)
         if A.shape[0] == 0:
             return []

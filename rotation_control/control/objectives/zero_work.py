@@ -22,6 +22,7 @@ class ZeroWorkObjective:
         self.weight = weight
 
     def terms(self, ctx):
+        """The zero-work term on a (none without contact points)."""
         if ctx.points.count == 0:
             return []
         J = ctx.points.stacked_jacobian()
@@ -39,6 +40,7 @@ class RegularizationObjective:
         self._w = {}
 
     def terms(self, ctx):
+        """The regularization term on a, tau and gamma."""
         vs = ctx.vars
         w = self._w.get(vs.n_fixed)
         if w is None:   # per layout, read-only: the same for every tick
@@ -59,6 +61,7 @@ class ForceRegularizationObjective:
         self.weight = weight
 
     def terms(self, ctx):
+        """The regularization term on lambda (none without contact points)."""
         if ctx.points.count == 0:
             return []
         return [Term(self.name, None, _zeros(3 * ctx.points.count), float(self.weight),

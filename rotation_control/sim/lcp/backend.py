@@ -34,7 +34,7 @@ from rotation_control.sim.backend import (DEFAULT_CONTROL_DT, ContactForces, Sim
                                           actuator_torque)
 from rotation_control.sim.lcp import kernel
 from rotation_control.sim.lcp.contacts import (RobotBoxes, RobotPoints, TerrainArrays,
-                                                detect_edges)
+                                               detect_edges)
 from rotation_control.model.joint_tree import JointTree
 from rotation_control.sim.terrain import flat
 
@@ -148,8 +148,11 @@ class LcpBackend(SimBackend):
         return ContactForces(names=self.robot.contact_names, forces=self._forces.copy())
 
     def applied_torque(self):
-        """Joint torques [N m] the actuators gave in the last step (through the envelope, at the
-        step's end speed where a back-EMF line cut the command), shape (na,)."""
+        """Joint torques [N m] the actuators gave in the last step.
+
+        (through the envelope, at the step's end speed where a back-EMF line cut the command),
+        shape (na,).
+        """
         return self._tau.copy()
 
     def apply_impulse(self, link, impulse):
@@ -178,7 +181,8 @@ class LcpBackend(SimBackend):
         of :mod:`rotation_control.model.actuator` at the joint speed: within it the torque is the
         command; on a back-EMF line it is tau0 - k w with w the speed at the step's end (treated
         like the implicit joint damping: (M + h (D + K)) v+ = M v + h (S^T tau0 - b) + J^T lambda),
-        and on the current limit the limit."""
+        and on the current limit the limit.
+        """
         tau = np.asarray(tau, dtype=float)
         if tau.shape != (self.robot.na,):
             raise SimulationError(f'torque vector has shape {tau.shape}, '
@@ -228,8 +232,10 @@ class LcpBackend(SimBackend):
         return self._resolve_constraints(q, v, total, h)
 
     def _conserve_momentum(self, q, v, q_new, v_new, h, pushed=None):
-        """Base velocity making the momentum at (q+, v+) what flight dictates: L + m g h, H
-        (plus the change `pushed`, shape (6,), of this step's pushes: impulse, moment about the CM).
+        """Base velocity making the momentum at (q+, v+) what flight dictates.
+
+        L + m g h, H (plus the change `pushed`, shape (6,), of this step's pushes: impulse, moment
+        about the CM).
 
         Semi-implicit Euler changes the centroidal momentum at fixed q exactly as the continuous
         dynamics would, but the position update then moves the centroidal map Ag(q): the error is

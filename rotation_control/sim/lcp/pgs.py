@@ -100,6 +100,7 @@ def solve(jac, w_rows, bias, v_free, lo, hi, normal_of=None, mu=None, warm_start
         normal_of: index of the normal row of each friction row, -1 otherwise, shape (m,).
         mu: friction coefficient of each friction row, shape (m,).
         warm_start: initial impulses, shape (m,); zeros by default.
+
     Returns:
         :class:`PgsResult`.
     """
