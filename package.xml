@@ -41,9 +41,12 @@
   <exec_depend>python3-dynamixel-sdk-pip</exec_depend>
   <exec_depend>python3-imageio-pip</exec_depend>
 
-  <test_depend>ament_copyright</test_depend>
-  <test_depend>ament_flake8</test_depend>
-  <test_depend>ament_pep257</test_depend>
+  <!-- The linters the suite runs (test/test_flake8.py, test_pep257.py, test_mypy.py; the
+       licence header check, test/test_copyright.py, needs nothing): PyPI's flake8, pydocstyle
+       and mypy, settings in setup.cfg, rather than ament_flake8/ament_pep257/ament_copyright. -->
+  <test_depend>python3-flake8</test_depend>
+  <test_depend>python3-pydocstyle</test_depend>
+  <test_depend>python3-mypy</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>launch_testing</test_depend>
   <test_depend>launch_testing_ros</test_depend>

@@ -42,6 +42,10 @@ TEST = [
     'pytest>=7',
     'rosbags>=0.10',          # an independent reader of our MCAP recordings
     'colcon-common-extensions>=0.3', 'colcon-ros>=0.5',   # the colcon build test
+    'flake8>=7',              # the linters an ament_python package runs, from PyPI:
+    'pydocstyle>=6.3',        # test/test_flake8.py and test/test_pep257.py
+    'mypy>=1.10',             # type hints of the public core API; test/test_mypy.py
+    'types-PyYAML>=6',        # ... with yaml's stubs
 ]
 
 setup(

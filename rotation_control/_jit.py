@@ -5,7 +5,7 @@ try:
     from numba import njit as _numba_njit
     HAVE_NUMBA = True
 except ImportError:  # pragma: no cover - numba is in the core dependencies
-    _numba_njit = None
+    _numba_njit = None  # type: ignore[assignment]
     HAVE_NUMBA = False
 
 

@@ -22,12 +22,12 @@ class Targets:
             None means every candidate except the head's.
     """
 
-    com: np.ndarray = None
-    com_velocity: np.ndarray = None
-    excursion: np.ndarray = None
-    angular_velocity: np.ndarray = None
-    pose: np.ndarray = None
-    pose_velocity: np.ndarray = None
-    blend: tuple = None
-    contact_candidates: list = None
+    com: np.ndarray | None = None
+    com_velocity: np.ndarray | None = None
+    excursion: np.ndarray | None = None
+    angular_velocity: np.ndarray | None = None
+    pose: np.ndarray | None = None
+    pose_velocity: np.ndarray | None = None
+    blend: tuple | None = None
+    contact_candidates: list | None = None
     extra: dict = field(default_factory=dict)

@@ -13,8 +13,11 @@
 The envelope and speed limit are the actuators' (model/actuator.py, control/actuator_limits.py).
 In ProxSuite's form: min 1/2 x^T H x + g^T x, A x = b, l <= C x <= u, lb <= x <= ub.
 """
+from __future__ import annotations
+
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -23,6 +26,12 @@ from rotation_control._jit import njit
 from rotation_control.control.actuator_limits import torque_bounds
 from rotation_control.control.qp_variables import QpVariables
 
+if TYPE_CHECKING:
+    from rotation_control.control.contact_points import ContactPoints
+    from rotation_control.control.targets import Targets
+    from rotation_control.indices import CentroidalState
+    from rotation_control.model import RobotModel
+
 FRICTION_ROWS = 4  # per point: +-t1 - mu n <= 0, +-t2 - mu n <= 0
 
 
@@ -30,7 +39,7 @@ FRICTION_ROWS = 4  # per point: +-t1 - mu n <= 0, +-t2 - mu n <= 0
 class ControlContext:
     """Everything the objectives and constraints read at one tick (computed once per tick)."""
 
-    robot: object
+    robot: RobotModel
     q: np.ndarray
     v: np.ndarray
     dt: float
@@ -39,15 +48,15 @@ class ControlContext:
     Ag: np.ndarray           # centroidal momentum matrix, (6, nv)
     Ag_bias: np.ndarray      # Ag_dot v, (6,)
     joint_inertia: np.ndarray  # diag of M over the actuated joints, (na,)
-    centroidal: object       # CentroidalState
+    centroidal: CentroidalState
     excursion_rotation: np.ndarray  # R_phi, (3, 3)
-    targets: object          # Targets
-    points: object           # ContactPoints offered to the QP
-    vars: QpVariables = None
+    targets: Targets
+    points: ContactPoints    # offered to the QP
+    vars: QpVariables = None  # type: ignore[assignment]  # set by the builder and with_points
     joint_limit_margin: float = 0.02   # rad kept clear of each position limit
-    joint_limit_horizon: float = None  # s over which the new joint rate may approach a limit (dt)
+    joint_limit_horizon: float | None = None  # s over which the new joint rate may approach a limit (dt)
     relax_joint_limits: bool = False   # drop the joint-limit bounds (the retry of an infeasible QP)
-    fixed: object = None     # the contact-independent QP part, shared by both passes (a FixedBlock,
+    fixed: Any = None        # the contact-independent QP part, shared by both passes (a FixedBlock,
     # or the compiled assembly's inputs: control/torque_free_assembly)
 
     def with_points(self, points):

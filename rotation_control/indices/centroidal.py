@@ -8,12 +8,18 @@ All vectors are in the world frame (REP-103); H is about the centre of mass (CM)
 The momentum rate used by the QP's objectives (Eqs. 3-4) is affine in the acceleration:
     d/dt (L, H) = Ag(q) a + Ag_dot(q, v) v.
 """
+from __future__ import annotations
+
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
 
 from rotation_control._jit import njit
+
+if TYPE_CHECKING:
+    from rotation_control.model import RobotModel
 
 
 @dataclass(frozen=True)
@@ -45,7 +51,7 @@ def _frozen(a):
     return a
 
 
-def centroidal_state(robot, q, v):
+def centroidal_state(robot: RobotModel, q: np.ndarray, v: np.ndarray) -> CentroidalState:
     """Return the :class:`CentroidalState` of `robot` at configuration q, velocity v.
 
     Uses pinocchio's CCRBA (centroidal momentum matrix and composite inertia) on ``robot.data``.
@@ -62,7 +68,7 @@ def centroidal_state(robot, q, v):
 
 
 @njit
-def solve_3x3(A, b):
+def solve_3x3(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     """x with A x = b for an invertible 3x3 A.
 
     By Cramer's rule (np.linalg.solve costs ~20 us of overhead on a 3x3 from Python).
@@ -81,7 +87,8 @@ def solve_3x3(A, b):
     return x
 
 
-def momentum_rate_affine(robot, q, v):
+def momentum_rate_affine(robot: RobotModel, q: np.ndarray,
+                         v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Return (Ag, bias), with d/dt (L, H) = Ag a + bias.
 
     Ag is the centroidal momentum matrix, shape (6, nv), rows (L; H); bias = Ag_dot v, shape (6,).

@@ -25,7 +25,7 @@ from rotation_control.planner.trajectory_problem import combine_stages
 IPOPT_OPTIONS = {'expand': True, 'ipopt.print_level': 0, 'print_time': False, 'ipopt.sb': 'yes',
                  'ipopt.tol': 1e-9, 'ipopt.max_iter': 500, 'ipopt.mu_strategy': 'adaptive',
                  'ipopt.mumps_scaling': 0, 'ipopt.mumps_pivot_order': 6}
-_CACHE = {}
+_CACHE: dict = {}
 
 
 def _structure_key(problem):

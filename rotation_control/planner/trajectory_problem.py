@@ -68,7 +68,7 @@ class TrajectoryProblem:
     rotation_rate_weight: float = 0.1
     friction: float = 0.8
     support: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    com_distance: tuple = None
+    com_distance: tuple | None = None
     integrator: str = 'hermite_simpson'
     gravity: np.ndarray = field(default_factory=lambda: GRAVITY.copy())
 

@@ -72,7 +72,7 @@ class Perturbation:
     joint_offsets: np.ndarray
     velocity_noise: np.ndarray
     pushes: tuple = ()
-    terrain: Terrain = None
+    terrain: Terrain | None = None
     friction_scale: float = 1.0
     link_mass_scale: dict = field(default_factory=dict)
 

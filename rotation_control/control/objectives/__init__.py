@@ -9,9 +9,12 @@ assembly cheap.
 An objective whose terms read the contact points sets ``uses_points = True``; the others are built
 once per tick and shared by both supervisor passes.
 """
+from __future__ import annotations
+
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 
 @dataclass(frozen=True)
@@ -26,12 +29,12 @@ class Term:
     """
 
     name: str
-    A: np.ndarray
+    A: np.ndarray | None
     b: np.ndarray
-    w: np.ndarray
-    cols: np.ndarray = None
+    w: np.ndarray | float
+    cols: slice | np.ndarray | None = None
 
-    def dense(self, n):
+    def dense(self, n: int) -> np.ndarray:
         """A as a full (r, n) matrix over the whole decision vector."""
         A = np.eye(self.b.size) if self.A is None else self.A
         out = np.zeros((A.shape[0], n))
@@ -39,7 +42,8 @@ class Term:
         return out
 
 
-def term(name, A, b, weight, cols=None):
+def term(name: str, A: np.ndarray | None, b: ArrayLike, weight: float | ArrayLike,
+         cols: slice | np.ndarray | None = None) -> Term:
     """A :class:`Term` on columns `cols` of x, with a scalar or per-row weight."""
-    w = float(weight) if np.isscalar(weight) else np.array(weight, float)
+    w = float(weight) if np.isscalar(weight) else np.array(weight, float)  # type: ignore[arg-type]
     return Term(name, A, np.asarray(b, dtype=float), w, cols)

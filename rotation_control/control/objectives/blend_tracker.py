@@ -6,12 +6,19 @@ E_B = 1/2 ||gamma tau_a + (1 - gamma) tau_b - tau||^2, with tau_a, tau_b from Eq
 poses r_a, r_b (target velocities zero) and 0 <= gamma <= 1 a decision variable: the QP picks the
 blend. Rows: (tau_a - tau_b) gamma - tau = -tau_b. Gains per joint as in the pose tracker.
 """
+from __future__ import annotations
+
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from rotation_control.control.objectives import term
+from rotation_control.control.objectives import Term, term
 from rotation_control.control.objectives.pose_tracker import JointGains, pose_torque
+
+if TYPE_CHECKING:
+    from rotation_control.control.wbc_problem import ControlContext
 
 
 class BlendObjective:
@@ -20,11 +27,12 @@ class BlendObjective:
     name = 'blend'
     uses_points = False
 
-    def __init__(self, kp, kd, weight=1.0):
+    def __init__(self, kp: float | ArrayLike | dict, kd: float | ArrayLike | dict,
+                 weight: float = 1.0) -> None:
         self.kp, self.kd, self.weight = kp, kd, weight
         self.gains = JointGains(kp, kd)
 
-    def target(self, ctx):
+    def target(self, ctx: ControlContext) -> tuple[np.ndarray, np.ndarray] | None:
         """(tau_a - tau_b, tau_b) of Eq. 7 (None when the behavior sets no blend)."""
         if ctx.targets.blend is None:
             return None
@@ -32,7 +40,7 @@ class BlendObjective:
         kp, kd = self.gains.of(ctx.robot)
         return ctx.joint_inertia * kp * (ra - rb), pose_torque(ctx, rb, None, kp, kd)
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """The blend term on tau and gamma (none without a target)."""
         target = self.target(ctx)
         if target is None:

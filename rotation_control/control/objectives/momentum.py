@@ -8,10 +8,20 @@ The momentum rate is affine in the accelerations: (L_dot, H_dot) = Ag a + Ag_dot
 Gains are per world axis (x, y, z); a zero gain drops that axis's spring or damper (e.g. the
 roll axis of a forward roll has no excursion spring: it is driven by its angular velocity alone).
 """
-import numpy as np
+from __future__ import annotations
 
-from rotation_control.control.objectives import term
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from rotation_control.control.objectives import Term, term
 from rotation_control.indices import excursion_distance
+
+if TYPE_CHECKING:
+    from rotation_control.control.targets import Targets
+    from rotation_control.control.wbc_problem import ControlContext
 
 
 class _MomentumObjective:
@@ -21,13 +31,16 @@ class _MomentumObjective:
     `rows` (slice of (L; H)) and implement `active(targets)` and `desired_rate(ctx)`.
     """
 
+    name: str
+    active: Callable[[Targets], bool]
+    desired_rate: Callable[[ControlContext], np.ndarray]
     rows = slice(0, 3)
     uses_points = False
 
-    def __init__(self, kp, kd, weight=1.0):
+    def __init__(self, kp: ArrayLike, kd: ArrayLike, weight: float | ArrayLike = 1.0) -> None:
         self.kp, self.kd, self.weight = np.asarray(kp, float), np.asarray(kd, float), weight
 
-    def target(self, ctx):
+    def target(self, ctx: ControlContext) -> np.ndarray | None:
         """b of the term's rows Ag[rows] a = b.
 
         The desired rate minus Ag_dot v (None when the behavior sets no target for this half).
@@ -36,7 +49,7 @@ class _MomentumObjective:
             return None
         return self.desired_rate(ctx) - ctx.Ag_bias[self.rows]
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         b = self.target(ctx)
         if b is None:
             return []
@@ -50,11 +63,11 @@ class LinearMomentumObjective(_MomentumObjective):
     rows = slice(0, 3)
 
     @staticmethod
-    def active(targets):
+    def active(targets: Targets) -> bool:
         """Whether `targets` set anything this half of the momentum tracks."""
         return targets.com is not None or targets.com_velocity is not None
 
-    def desired_rate(self, ctx):
+    def desired_rate(self, ctx: ControlContext) -> np.ndarray:
         """L_dot_d [N] of Eq. 3."""
         t, s = ctx.targets, ctx.centroidal
         rate = np.zeros(3)
@@ -72,11 +85,11 @@ class AngularMomentumObjective(_MomentumObjective):
     rows = slice(3, 6)
 
     @staticmethod
-    def active(targets):
+    def active(targets: Targets) -> bool:
         """Whether `targets` set anything this half of the momentum tracks."""
         return targets.excursion is not None or targets.angular_velocity is not None
 
-    def desired_rate(self, ctx):
+    def desired_rate(self, ctx: ControlContext) -> np.ndarray:
         """H_dot_d [N m] of Eq. 4."""
         t, s = ctx.targets, ctx.centroidal
         rate = np.zeros(3)

@@ -10,13 +10,22 @@ heavy joints.
 Gains are a scalar for every joint, or a mapping from joint name to gain with a ``default`` for the
 joints not named (e.g. stiffer arms that must act as struts while the legs stay compliant).
 """
-import numpy as np
+from __future__ import annotations
 
-from rotation_control.control.objectives import term
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from rotation_control.control.objectives import Term, term
 from rotation_control.errors import ConfigError
 
+if TYPE_CHECKING:
+    from rotation_control.control.wbc_problem import ControlContext
+    from rotation_control.model import RobotModel
 
-def joint_gains(robot, gain):
+
+def joint_gains(robot: RobotModel, gain: float | ArrayLike | dict) -> np.ndarray:
     """A gain per actuated joint, shape (na,), from a scalar, a sequence or {joint: gain, default: g}."""
     if isinstance(gain, dict):
         unknown = set(gain) - set(robot.joint_names) - {'default'}
@@ -29,7 +38,8 @@ def joint_gains(robot, gain):
     return np.broadcast_to(np.asarray(gain, dtype=float), (robot.na,)).copy()
 
 
-def pose_torque(ctx, pose, pose_velocity, kp, kd):
+def pose_torque(ctx: ControlContext, pose: np.ndarray, pose_velocity: np.ndarray | None,
+                kp: np.ndarray, kd: np.ndarray) -> np.ndarray:
     """tau_d of Eq. 6 for joint targets `pose` [rad] and `pose_velocity` [rad/s]."""
     theta, theta_dot = ctx.q[7:], ctx.v[6:]
     damping = -kd * theta_dot if pose_velocity is None else kd * (pose_velocity - theta_dot)
@@ -39,11 +49,12 @@ def pose_torque(ctx, pose, pose_velocity, kp, kd):
 class JointGains:
     """kp, kd per joint for one robot, resolved once (see :func:`joint_gains`)."""
 
-    def __init__(self, kp, kd):
+    def __init__(self, kp: float | ArrayLike | dict, kd: float | ArrayLike | dict) -> None:
         self.kp, self.kd = kp, kd
-        self._robot, self._gains = None, None
+        self._robot: RobotModel | None = None
+        self._gains: Any = None   # (kp, kd) of self._robot
 
-    def of(self, robot):
+    def of(self, robot: RobotModel) -> tuple[np.ndarray, np.ndarray]:
         """(kp, kd), shape (na,) each, for `robot`."""
         if robot is not self._robot:
             self._gains = joint_gains(robot, self.kp), joint_gains(robot, self.kd)
@@ -57,11 +68,12 @@ class PoseObjective:
     name = 'pose'
     uses_points = False
 
-    def __init__(self, kp, kd, weight=1.0):
+    def __init__(self, kp: float | ArrayLike | dict, kd: float | ArrayLike | dict,
+                 weight: float = 1.0) -> None:
         self.kp, self.kd, self.weight = kp, kd, weight
         self.gains = JointGains(kp, kd)
 
-    def target(self, ctx):
+    def target(self, ctx: ControlContext) -> np.ndarray | None:
         """tau_d of Eq. 6 for the behavior's pose (None when it sets none)."""
         t = ctx.targets
         if t.pose is None:
@@ -69,7 +81,7 @@ class PoseObjective:
         kp, kd = self.gains.of(ctx.robot)
         return pose_torque(ctx, t.pose, t.pose_velocity, kp, kd)
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """The pose tracker's term on tau (none without a target)."""
         tau_d = self.target(ctx)
         if tau_d is None:

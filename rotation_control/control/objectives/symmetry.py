@@ -28,16 +28,25 @@ unperturbed MuJoCo roll d grows from 1e-15 to 4e-6 rad over 6 s alike with and w
 It has no target from the behavior: ``weight: 0`` (config/wbc.yaml's default) leaves it out of the
 controller altogether.
 """
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 import pinocchio as pin
 
 from rotation_control._jit import njit
-from rotation_control.control.objectives import term
+from rotation_control.control.objectives import Term, term
+
+if TYPE_CHECKING:
+    from rotation_control.control.wbc_problem import ControlContext
+    from rotation_control.model import RobotModel
 
 MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) plane
 
 
-def mirror_pairs(robot, prefixes=('l_', 'r_'), tolerance=1e-6):
+def mirror_pairs(robot: RobotModel, prefixes: tuple[str, str] = ('l_', 'r_'),
+                 tolerance: float = 1e-6) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Mirrored joint pairs of `robot`: (left indices, right indices, signs), arrays of shape (p,).
 
     A joint ``l_<name>`` pairs with ``r_<name>``. The sign s makes theta_l = s theta_r the mirror
@@ -76,7 +85,8 @@ def _world_axis(model, data, joint_name):
     return axis / np.linalg.norm(axis)
 
 
-def pair_differences(q, v, pairs):
+def pair_differences(q: np.ndarray, v: np.ndarray, pairs: tuple[np.ndarray, np.ndarray, np.ndarray]
+                     ) -> tuple[np.ndarray, np.ndarray]:
     """(d, d_dot) of each pair.
 
     Theta_l - s theta_r and its rate, from the full q and v (the plain-numpy statement of what the
@@ -112,22 +122,23 @@ class SymmetryObjective:
     name = 'symmetry'
     uses_points = False
 
-    def __init__(self, kp=0.0, kd=0.0, weight=0.0):
+    def __init__(self, kp: float = 0.0, kd: float = 0.0, weight: float = 0.0) -> None:
         self.kp, self.kd, self.weight = float(kp), float(kd), weight
-        self._robot, self._pairs = None, None
+        self._robot: RobotModel | None = None
+        self._pairs: Any = None   # mirror_pairs(self._robot)
 
-    def pairs(self, robot):
+    def pairs(self, robot: RobotModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """:func:`mirror_pairs` of `robot`, resolved once."""
         if robot is not self._robot:
             self._robot, self._pairs = robot, mirror_pairs(robot)
         return self._pairs
 
-    def rows(self, ctx):
+    def rows(self, ctx: ControlContext) -> tuple[np.ndarray, np.ndarray]:
         """(A over a, b) of the rows A a = b: I_p (a_l - s a_r) = I_p (-kp d - kd d_dot)."""
         il, ir, s = self.pairs(ctx.robot)
         return _rows(ctx.q, ctx.v, ctx.joint_inertia, il, ir, s, self.kp, self.kd, ctx.robot.nv)
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """The symmetry rows on a as one term (none without mirror pairs)."""
         A, b = self.rows(ctx)
         if A.shape[0] == 0:

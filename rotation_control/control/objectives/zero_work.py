@@ -5,11 +5,17 @@
 The post-half-step velocity of each contact point, v_{t+h} = J (v + h a) (after velocity
 integration, before position integration), is driven to zero with weight Wv = 1000.
 """
+from __future__ import annotations
+
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rotation_control.control.objectives import Term, term
+
+if TYPE_CHECKING:
+    from rotation_control.control.wbc_problem import ControlContext
 
 
 class ZeroWorkObjective:
@@ -18,10 +24,10 @@ class ZeroWorkObjective:
     name = 'zero_work'
     uses_points = True
 
-    def __init__(self, weight=1000.0):
+    def __init__(self, weight: float = 1000.0) -> None:
         self.weight = weight
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """The zero-work term on a (none without contact points)."""
         if ctx.points.count == 0:
             return []
@@ -35,11 +41,12 @@ class RegularizationObjective:
     name = 'regularization'
     uses_points = False
 
-    def __init__(self, weight_a=1e-6, weight_tau=1e-4, weight_gamma=1e-8):
+    def __init__(self, weight_a: float = 1e-6, weight_tau: float = 1e-4,
+                 weight_gamma: float = 1e-8) -> None:
         self.weights = (weight_a, weight_tau, weight_gamma)
-        self._w = {}
+        self._w: dict[int, np.ndarray] = {}
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """The regularization term on a, tau and gamma."""
         vs = ctx.vars
         w = self._w.get(vs.n_fixed)
@@ -57,10 +64,10 @@ class ForceRegularizationObjective:
     name = 'regularization_lambda'
     uses_points = True
 
-    def __init__(self, weight=1e-6):
+    def __init__(self, weight: float = 1e-6) -> None:
         self.weight = weight
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """The regularization term on lambda (none without contact points)."""
         if ctx.points.count == 0:
             return []
