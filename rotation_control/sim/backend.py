@@ -6,15 +6,21 @@ A backend is stepped at the control rate: ``step(tau)`` applies joint torques, h
 (zero-order hold), for one control period ``control_dt`` and advances the state. States are in
 pinocchio conventions (see :mod:`rotation_control.model.robot_model`).
 """
+from __future__ import annotations
+
 import abc
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from rotation_control.model import RobotModel
 
 DEFAULT_CONTROL_DT = 1.0 / 60.0  # [s], the paper's 60 Hz
 
 
-def actuator_torque(robot, tau):
+def actuator_torque(robot: RobotModel, tau: np.ndarray) -> np.ndarray:
     """The torque command a simulated servo takes for `tau` [N m], shape (na,).
 
     As on the real bus in current mode, the command is an integer count of Goal Current: `tau` is
@@ -33,11 +39,10 @@ def actuator_torque(robot, tau):
     return np.minimum(np.maximum(tau, -limit), limit)   # whole counts within the limit
 
 
-def actuator_output(robot, command, omega):
-    """The torque [N m] the joints' actuators give for `command`.
+def actuator_output(robot: RobotModel, command: np.ndarray, omega: np.ndarray) -> np.ndarray:
+    """The torque [N m] the joints' actuators give for `command` at joint speeds `omega` [rad/s].
 
-    (from :func:`actuator_torque`) at joint speeds `omega` [rad/s]: the torque-speed envelope of
-    model/actuator.py.
+    `command` as :func:`actuator_torque` makes it; the torque-speed envelope of model/actuator.py.
     """
     return robot.actuators.clip(command, omega)
 
@@ -60,11 +65,11 @@ class ContactForces:
         forces: world-frame forces [N], shape (K, 3); zero where a geometry does not touch.
     """
 
-    names: tuple
+    names: tuple[str, ...]
     forces: np.ndarray
 
     @property
-    def touching(self):
+    def touching(self) -> np.ndarray:
         """Boolean mask, shape (K,), of geometries carrying a force."""
         return np.linalg.norm(self.forces, axis=1) > 0.0
 
@@ -72,29 +77,29 @@ class ContactForces:
 class SimBackend(abc.ABC):
     """Reset to a state, apply joint torques for one control period, read state and contacts."""
 
-    def __init__(self, robot, control_dt=DEFAULT_CONTROL_DT):
+    def __init__(self, robot: RobotModel, control_dt: float = DEFAULT_CONTROL_DT) -> None:
         self.robot = robot
         self.control_dt = float(control_dt)
 
     @abc.abstractmethod
-    def reset(self, q, v=None, t=0.0):
+    def reset(self, q: np.ndarray, v: np.ndarray | None = None, t: float = 0.0) -> None:
         """Set the state to (q, v) at time t; v defaults to zero."""
 
     @abc.abstractmethod
-    def step(self, tau):
+    def step(self, tau: np.ndarray) -> None:
         """Apply joint torques `tau` [N m], shape (na,), clipped to the effort limits, for one period."""
 
     @abc.abstractmethod
-    def state(self):
+    def state(self) -> SimState:
         """Return the current :class:`SimState`."""
 
     @abc.abstractmethod
-    def contact_forces(self):
+    def contact_forces(self) -> ContactForces:
         """Return the :class:`ContactForces` of the last step."""
 
-    def apply_impulse(self, link, impulse):
+    def apply_impulse(self, link: str, impulse: np.ndarray) -> None:
         """Apply a world-frame linear impulse [N s] at the CM of `link` (pushes); optional."""
         raise NotImplementedError(f'{type(self).__name__} does not support impulses')
 
-    def close(self):
+    def close(self) -> None:
         """Release resources (renderers, ports)."""
