@@ -43,9 +43,14 @@ use: :meth:`ActuatorSet.bounds` (the envelope at a speed), :meth:`ActuatorSet.cl
 through it), :meth:`ActuatorSet.linearized` (the clipped torque as tau0 - k w, for a semi-implicit
 step). No joint names here: they come from the robot config.
 """
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control.errors import ModelError
 
@@ -74,7 +79,8 @@ class DynamixelActuator:
     kind = 'dynamixel'
 
     @classmethod
-    def from_datasheet(cls, facts, supply_voltage=DEFAULT_SUPPLY_VOLTAGE, damping=None):
+    def from_datasheet(cls, facts: dict, supply_voltage: float = DEFAULT_SUPPLY_VOLTAGE,
+                       damping: float | None = None) -> DynamixelActuator:
         """Build from one entry of ``config/dynamixel_models.yaml`` and a supply voltage [V]."""
         for key in ('stall_torque', 'stall_current', 'no_load_speed', 'current_unit',
                     'current_limit'):
@@ -91,11 +97,11 @@ class DynamixelActuator:
                    resolution=resolution)
 
     @property
-    def motor_slope(self):
+    def motor_slope(self) -> float:
         """k_m = tau_s / w0 - d [N m s/rad]: the motor's own back-EMF slope (>= 0)."""
         return max(self.stall_torque / self.no_load_speed - self.damping, 0.0)
 
-    def bounds(self, omega):
+    def bounds(self, omega: float) -> tuple[np.ndarray, np.ndarray]:
         """(lower, upper) motor torque [N m] available at joint speed `omega` [rad/s]."""
         return _bounds(np.array([self.stall_torque]), np.array([self.motor_slope]),
                        np.array([self.current_limit_torque]), np.array([np.inf]),
@@ -128,8 +134,9 @@ class ActuatorSet:
         actuators: a sequence of :class:`DynamixelActuator` / :class:`IdealActuator`, joint order.
     """
 
-    def __init__(self, actuators):
-        self.actuators = tuple(actuators)
+    def __init__(self, actuators: Iterable[DynamixelActuator | IdealActuator]) -> None:
+        # Any: read below by kind, through the `dyn` flags (no isinstance mypy could follow)
+        self.actuators: tuple[Any, ...] = tuple(actuators)
         dyn = [isinstance(a, DynamixelActuator) for a in self.actuators]
         self.is_dynamixel = np.array(dyn, dtype=bool)
         self.kinds = tuple(a.kind for a in self.actuators)
@@ -149,29 +156,30 @@ class ActuatorSet:
         # Dynamixel, the effort on an ideal source
         self.command_limit = self.cap.copy()
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self.actuators)
 
-    def bounds(self, omega):
+    def bounds(self, omega: ArrayLike) -> tuple[np.ndarray, np.ndarray]:
         """Torque bounds the actuators give at joint speeds `omega` [rad/s].
 
         Returns (lower, upper) torque [N m] per joint, shape (na,) each; lower <= upper.
         """
         return _bounds(self.peak, self.slope, self.cap, self.vcut, np.asarray(omega, dtype=float))
 
-    def clip(self, command, omega):
+    def clip(self, command: np.ndarray, omega: ArrayLike) -> np.ndarray:
         """The torque [N m] the actuators give for `command` [N m] at joint speeds `omega`."""
         lower, upper = self.bounds(omega)
         return np.minimum(np.maximum(command, lower), upper)
 
-    def output_torque(self, tau, omega):
+    def output_torque(self, tau: np.ndarray, omega: ArrayLike) -> np.ndarray:
         """Net output torque tau - d w [N m] (the motor's torque less the joint's friction).
 
         The quantity the datasheet's torque-speed line describes.
         """
         return tau - self.damping * np.asarray(omega, dtype=float)
 
-    def linearized(self, command, omega, omega_next=None):
+    def linearized(self, command: np.ndarray, omega: ArrayLike,
+                   omega_next: ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray]:
         """The clipped torque as tau0 - k w+ for a semi-implicit step.
 
         From the speed `omega` at its start (and, optionally, the end speed `omega_next` of a first
@@ -209,7 +217,7 @@ class ActuatorSet:
         k = np.where(on_hi | on_lo, self.slope, k)
         return tau0, k
 
-    def describe(self, joint_names):
+    def describe(self, joint_names: Sequence[str]) -> dict[str, dict]:
         """{joint: plain figures of its actuator} for reports and docs."""
         out = {}
         for name, a, i in zip(joint_names, self.actuators, range(len(self))):
@@ -219,8 +227,9 @@ class ActuatorSet:
         return out
 
 
-def build_actuators(config, joint_names, effort, velocity_limit, servo_facts, damping,
-                    where='<config>'):
+def build_actuators(config: dict, joint_names: Sequence[str], effort: np.ndarray,
+                    velocity_limit: np.ndarray, servo_facts: dict[str, dict], damping: np.ndarray,
+                    where: str = '<config>') -> ActuatorSet:
     """The :class:`ActuatorSet` of a robot from its config's ``actuators:`` section.
 
     Schema (all optional)::
@@ -260,7 +269,7 @@ def build_actuators(config, joint_names, effort, velocity_limit, servo_facts, da
         if kind not in KINDS:
             raise ModelError(f"{where}: actuators.joints.{name} is '{kind}'; valid choices: "
                              + ', '.join(KINDS))
-    out = []
+    out: list[DynamixelActuator | IdealActuator] = []
     for i, name in enumerate(joint_names):
         kind = choices.get(name, default)
         if kind == 'auto':

@@ -1,6 +1,8 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
 """Candidate contact geometry: the URDF's collision primitives the controller may push with."""
+from __future__ import annotations
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,14 +33,15 @@ class ContactGeometry:
     size: np.ndarray
     is_head: bool
 
-    def corners_local(self):
+    def corners_local(self) -> np.ndarray:
         """Box corners in the primitive frame, shape (8, 3); a sphere's centre, shape (1, 3)."""
         if self.kind == 'sphere':
             return np.zeros((1, 3))
         signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
         return signs * self.size
 
-    def lowest_point(self, world_from_joint, up=np.array([0.0, 0.0, 1.0])):
+    def lowest_point(self, world_from_joint: pin.SE3,
+                     up: np.ndarray = np.array([0.0, 0.0, 1.0])) -> np.ndarray:
         """Return the primitive's lowest point along ``up`` in the world, shape (3,).
 
         Args:
@@ -47,7 +50,8 @@ class ContactGeometry:
         """
         return self.lowest_corner(world_from_joint, up)[1]
 
-    def lowest_corner(self, world_from_joint, up=np.array([0.0, 0.0, 1.0])):
+    def lowest_corner(self, world_from_joint: pin.SE3,
+                      up: np.ndarray = np.array([0.0, 0.0, 1.0])) -> tuple[int, np.ndarray]:
         """(index into ``corners_local()``, world point) of the lowest point along ``up``.
 
         A box's lowest corner, or a sphere's lowest point (index 0).

@@ -8,6 +8,8 @@ recursion over arrays taken once from the model:
 world_from_joint[j] = world_from_joint[parent[j]] * joint_placement[j] * motion_j(q).
 ``test_joint_tree.py`` checks it against pinocchio's ``forwardKinematics``.
 """
+from __future__ import annotations
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -43,7 +45,7 @@ class JointTree:
     support: np.ndarray
 
     @classmethod
-    def from_model(cls, model):
+    def from_model(cls, model: pin.Model) -> JointTree:
         """Arrays of `model` (a ``pin.Model``); ModelError on joint types it cannot handle."""
         nj = model.njoints
         kind = np.zeros(nj, dtype=np.int64)
@@ -77,7 +79,7 @@ class JointTree:
             idx_q=np.array([model.joints[j].idx_q if j else 0 for j in range(nj)], dtype=np.int64),
             support=support)
 
-    def placements(self, q):
+    def placements(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """World placements of every joint at q: rotations (nj, 3, 3), translations (nj, 3)."""
         return joint_placements(np.ascontiguousarray(q, dtype=float), self.parent, self.kind,
                                 self.axis, self.placement_rotation, self.placement_translation,
@@ -140,7 +142,8 @@ def joint_placements(q, parent, kind, axis, placement_rotation, placement_transl
     return rot, pos
 
 
-def pinocchio_placements(model, data, q):
+def pinocchio_placements(model: pin.Model, data: pin.Data,
+                         q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The same placements from pinocchio (slow; for tests)."""
     pin.forwardKinematics(model, data, q)
     return (np.array([np.array(m.rotation) for m in data.oMi]),

@@ -7,12 +7,19 @@ link at configuration q, computed with pinocchio's forward kinematics of the bod
 floating base's odom -> root link, the transforms let RViz and Foxglove place every link of
 ``/robot_description``.
 """
+from __future__ import annotations
+
 import xml.etree.ElementTree as ET
+
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
 
 from rotation_control.errors import ConfigError
+
+if TYPE_CHECKING:
+    from rotation_control.model import RobotModel
 
 
 class LinkTransforms:
@@ -22,7 +29,7 @@ class LinkTransforms:
         robot: a :class:`rotation_control.model.RobotModel` (its URDF text and pinocchio model).
     """
 
-    def __init__(self, robot):
+    def __init__(self, robot: RobotModel) -> None:
         self.robot = robot
         self.model = robot.model
         self.data = self.model.createData()   # its own: never disturbs robot.data

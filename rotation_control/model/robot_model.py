@@ -8,11 +8,15 @@ Conventions (pinocchio's, used everywhere in this package):
     BASE frame [rad/s], joint velocities [rad/s]). Joint order is pinocchio's depth-first order;
     ``joint_names`` lists it. World frame: REP-103, z up, gravity (0, 0, -9.81).
 """
+from __future__ import annotations
+
 import fnmatch
+from collections.abc import Mapping
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike
 import pinocchio as pin
 
 from rotation_control.config_files import load_yaml, require
@@ -45,7 +49,8 @@ class RobotModel:
     Build with :meth:`load` (a robot config file) or :meth:`from_config` (a parsed mapping).
     """
 
-    def __init__(self, urdf_file, config, config_file='<config>'):
+    def __init__(self, urdf_file: str | Path, config: dict, config_file: str | Path = '<config>'
+                 ) -> None:
         self.config_file = str(config_file)
         self.urdf_path = Path(urdf_file)
         self.urdf_text = self.urdf_path.read_text()
@@ -99,7 +104,7 @@ class RobotModel:
 
     # -- construction helpers -------------------------------------------------------------------
     @classmethod
-    def load(cls, config='humanoid'):
+    def load(cls, config: str | Path = 'humanoid') -> RobotModel:
         """Load a robot config and its URDF.
 
         A robot name (``humanoid`` is RC-1, ``hc1`` HC-1), a file name under config/, or a path
@@ -109,7 +114,7 @@ class RobotModel:
         return cls.from_config(data, path)
 
     @classmethod
-    def from_config(cls, config, config_file='<config>'):
+    def from_config(cls, config: dict, config_file: str | Path = '<config>') -> RobotModel:
         """Build from a parsed robot config mapping (its ``urdf`` key names the URDF)."""
         from rotation_control.validation import check_robot_config
         check_robot_config(config, config_file)
@@ -181,7 +186,7 @@ class RobotModel:
         self.model.armature[BASE_DOFS:] = self.armature
         self._build_actuators(config, facts_of)
 
-    def joint_settings(self, spec, key, current):
+    def joint_settings(self, spec: float | dict, key: str, current: ArrayLike) -> np.ndarray:
         """Per-joint values, shape (na,).
 
         From a robot config mapping {joint name or fnmatch pattern: value, default: value}: an
@@ -241,7 +246,7 @@ class RobotModel:
                                          self.config_file)
 
     # -- queries -------------------------------------------------------------------------------
-    def joint_index(self, name):
+    def joint_index(self, name: str) -> int:
         """Index of actuated joint `name` in joint-space vectors (tau, joint part of v minus 6)."""
         try:
             return self.joint_names.index(name)
@@ -249,11 +254,11 @@ class RobotModel:
             raise ModelError(f"unknown joint '{name}'; joints: {', '.join(self.joint_names)}") from None
 
     @property
-    def pose_names(self):
+    def pose_names(self) -> tuple[str, ...]:
         """Names of the poses in the robot config."""
         return tuple(self._poses)
 
-    def joint_vector(self, values, default=0.0):
+    def joint_vector(self, values: Mapping[str, float], default: float = 0.0) -> np.ndarray:
         """Joint-space vector, shape (na,), from a mapping joint name -> value."""
         self._check_joints(values, 'joint values')
         out = np.full(self.na, float(default))
@@ -261,14 +266,15 @@ class RobotModel:
             out[self.joint_names.index(name)] = float(value)
         return out
 
-    def pose(self, name):
+    def pose(self, name: str) -> np.ndarray:
         """Joint angles [rad] of a named pose, shape (na,)."""
         if name not in self._poses:
             raise ModelError(f"{self.config_file}: unknown pose '{name}'; poses: "
                              f"{', '.join(self._poses) or '(none)'}")
         return self.joint_vector(self._poses[name])
 
-    def configuration(self, joints, base_position=(0, 0, 0), base_quaternion_xyzw=(0, 0, 0, 1)):
+    def configuration(self, joints: ArrayLike, base_position: ArrayLike = (0, 0, 0),
+                      base_quaternion_xyzw: ArrayLike = (0, 0, 0, 1)) -> np.ndarray:
         """Full configuration q, shape (nq,), from joint angles and a base placement."""
         q = np.zeros(self.nq)
         q[:3] = base_position
@@ -276,14 +282,14 @@ class RobotModel:
         q[7:] = joints
         return q
 
-    def standing_configuration(self, pose='stand', clearance=0.0):
+    def standing_configuration(self, pose: str = 'stand', clearance: float = 0.0) -> np.ndarray:
         """q with the named pose's joints, base upright, lowest contact point `clearance` above z=0."""
         q = self.configuration(self.pose(pose))
         q[2] += clearance - self.lowest_point(q)[2]
         return q
 
     @property
-    def height(self):
+    def height(self) -> float:
         """Vertical extent [m] of the contact geometry with every joint at 0.
 
         The robot's size, for settings given as fractions of it: e.g. config/wbc.yaml's zero-work
@@ -297,13 +303,13 @@ class RobotModel:
             self._height = float(top - self.lowest_point(q)[2])
         return self._height
 
-    def lowest_point(self, q):
+    def lowest_point(self, q: np.ndarray) -> np.ndarray:
         """Lowest point of all contact geometry in the world at configuration q, shape (3,)."""
         pin.forwardKinematics(self.model, self.data, q)
         points = [c.lowest_point(self.data.oMi[c.joint_id]) for c in self.contacts]
         return min(points, key=lambda p: p[2])
 
-    def contact_index(self, name):
+    def contact_index(self, name: str) -> int:
         """Index of contact `name` in :attr:`contacts`."""
         names = [c.name for c in self.contacts]
         if name not in names:
@@ -311,6 +317,6 @@ class RobotModel:
         return names.index(name)
 
     @property
-    def contact_names(self):
+    def contact_names(self) -> tuple[str, ...]:
         """Names of the candidate contacts, in order."""
         return tuple(c.name for c in self.contacts)

@@ -8,9 +8,12 @@ The schedule gives the ellipsoid radii e(t) in the body frame; the ellipsoid (an
 turn with the body, R_e(t) = dR(t) R_e(t0), R_phi(t) = dR(t) R_phi(t0), with dR_dot = [omega]x dR.
 For a rigid body (constant radii) this is torque-free rigid-body motion, which MuJoCo reproduces.
 """
+from __future__ import annotations
+
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control.errors import PlanningError
 from rotation_control.planner import so3
@@ -41,16 +44,16 @@ class InertiaSchedule:
                                 f'got shape {self.radii.shape}')
 
     @classmethod
-    def constant(cls, radii, duration):
+    def constant(cls, radii: ArrayLike, duration: float) -> InertiaSchedule:
         """The same radii throughout [0, duration]."""
         return cls(np.array([0.0, duration]), np.array([radii, radii], dtype=float))
 
     @property
-    def duration(self):
+    def duration(self) -> float:
         """Last key time [s]."""
         return float(self.times[-1])
 
-    def __call__(self, t):
+    def __call__(self, t: float) -> np.ndarray:
         """Radii [m], shape (3,), at time t [s] (held constant outside the keys)."""
         if t <= self.times[0]:
             return self.radii[0].copy()
@@ -78,17 +81,17 @@ class FlightResult:
     excursion_path: np.ndarray
 
     @property
-    def excursion_turned(self):
+    def excursion_turned(self) -> np.ndarray:
         """Integral of omega over the whole flight [rad], shape (3,)."""
         return self.excursion_path[-1] - self.excursion_path[0]
 
     @property
-    def takeoff(self):
+    def takeoff(self) -> np.ndarray:
         """y_a, shape (18,)."""
         return self.states[0]
 
     @property
-    def landing(self):
+    def landing(self) -> np.ndarray:
         """y_b, shape (18,)."""
         return self.states[-1]
 
@@ -103,8 +106,9 @@ def _orthonormalize(R):
     return u @ vt
 
 
-def integrate_flight(y_known, duration, schedule, mass, known='takeoff', steps=400,
-                     gravity=GRAVITY):
+def integrate_flight(y_known: np.ndarray, duration: float, schedule: InertiaSchedule, mass: float,
+                     known: str = 'takeoff', steps: int = 400,
+                     gravity: np.ndarray = GRAVITY) -> FlightResult:
     """Integrate the ballistic flight from its known end (RK4 on the rotation, exact CM).
 
     Args:
@@ -148,11 +152,11 @@ def integrate_flight(y_known, duration, schedule, mass, known='takeoff', steps=4
         rotations.append(dR)
         turned.append(total.copy())
     order = slice(None) if known == 'takeoff' else slice(None, None, -1)
-    times = np.array(times)[order]
+    knots = np.array(times)[order]
     states = np.array([_state_at(y_known, t_known, tk, Rk, schedule, mass, gravity, R_e0, R_phi0)
-                       for tk, Rk in zip(times, rotations[order])])
+                       for tk, Rk in zip(knots, rotations[order])])
     path = np.array(turned)[order]
-    return FlightResult(times=times, states=states, excursion_path=path - path[0])
+    return FlightResult(times=knots, states=states, excursion_path=path - path[0])
 
 
 def _state_at(y_known, t_known, t, dR, schedule, mass, gravity, R_e0, R_phi0):

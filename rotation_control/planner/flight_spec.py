@@ -1,6 +1,8 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
 """A behavior's flight-planner settings (config/flight_planner.yaml) and the body they apply to."""
+from __future__ import annotations
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,7 +34,7 @@ class Body:
     poses: dict
     contacts: np.ndarray
 
-    def pose(self, name):
+    def pose(self, name: str) -> PoseEllipsoid:
         """The :class:`PoseEllipsoid` of pose `name`; ConfigError listing the poses if unknown."""
         if name not in self.poses:
             raise unknown_choice('pose', name, self.poses, 'the planner body')
@@ -54,7 +56,7 @@ class FlightSpec:
     solver: str
     integrator: str
     friction: float
-    com_distance: tuple
+    com_distance: tuple | None
     durations: dict
     steps: dict
     splines: dict
@@ -66,7 +68,7 @@ class FlightSpec:
     source: str = '<config>'
 
     @classmethod
-    def load(cls, name, config='flight_planner.yaml'):
+    def load(cls, name: str, config: str = 'flight_planner.yaml') -> FlightSpec:
         """The entry `name` of a planner config file (a path or a file name under config/)."""
         data, path = load_yaml(config)
         if name not in data:
@@ -74,7 +76,7 @@ class FlightSpec:
         return cls.from_mapping(name, data[name], str(path))
 
     @classmethod
-    def from_mapping(cls, name, entry, source='<config>'):
+    def from_mapping(cls, name: str, entry: dict, source: str = '<config>') -> FlightSpec:
         """Build from a parsed mapping; ConfigError naming the key on any problem."""
         where = f'{source}: {name}'
         stages = require(entry, 'stages', where)
@@ -104,7 +106,7 @@ class FlightSpec:
                    reference=dict(require(entry, 'reference', where)),
                    fallback=dict(entry.get('fallback', {})), source=source)
 
-    def fallback_body(self):
+    def fallback_body(self) -> Body:
         """The :class:`Body` of the config's fallback numbers (no robot model needed)."""
         where = f'{self.source}: {self.name}.fallback'
         if not self.fallback:

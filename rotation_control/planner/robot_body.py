@@ -10,13 +10,22 @@ asks (:func:`plan_figures`), and the feet's resting landing poses of Eq. 11
 (:func:`landing_foot_targets`). Poses are those of
 :meth:`RobotModel.standing_configuration`: base upright, lowest contact on z = 0.
 """
+from __future__ import annotations
+
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from rotation_control.planner import so3
 from rotation_control.planner.centroidal_model import (ANGULAR, COM, EXCURSION, LINEAR,
                                                        angular_velocity)
 from rotation_control.planner.end_effector import flat_on_ground
-from rotation_control.planner.flight_spec import Body, PoseEllipsoid
+from rotation_control.planner.flight_spec import Body, FlightSpec, PoseEllipsoid
+
+if TYPE_CHECKING:
+    from rotation_control.model import RobotModel
+    from rotation_control.planner.takeoff import FlightPlan
 
 
 def feet_geometry(robot, q):
@@ -41,7 +50,7 @@ def support_centre(feet):
     return centre
 
 
-def body_from_robot(robot, pose_names):
+def body_from_robot(robot: RobotModel, pose_names: Iterable[str]) -> Body:
     """The planner's :class:`Body`: mass, each pose's ellipsoid and CM, heel/toe contacts.
 
     CMs and contacts are relative to the support centre of the pose (the contacts, heel then toe
@@ -61,10 +70,11 @@ def body_from_robot(robot, pose_names):
             contacts = np.array([
                 [p.translation[0] + sx * c.size[0] - centre[0], p.translation[1] - centre[1], 0.0]
                 for _, c, p in feet for sx in (-1, 1)])
+    assert contacts is not None, 'a planner body needs at least one pose'
     return Body(mass=robot.mass, poses=poses, contacts=contacts)
 
 
-def leg_capacity(robot, pose_name):
+def leg_capacity(robot: RobotModel, pose_name: str) -> dict[str, dict]:
     """Per leg at the stance pose.
 
     Max vertical GRF [N] its joint torques allow (tau = J^T f) and max foot-to-base vertical speed
@@ -101,7 +111,7 @@ def _rounded(v, digits=3):
     return (np.round(np.asarray(v, dtype=float), digits) + 0.0).tolist()   # + 0.0: no '-0.0'
 
 
-def plan_figures(plan, robot, spec, mass):
+def plan_figures(plan: FlightPlan, robot: RobotModel, spec: FlightSpec, mass: float) -> dict:
     """What the plan asks for and what the legs can give, as a dict of plain numbers."""
     ya, yb = plan.ya, plan.yb
     omega_a = angular_velocity(ya, mass)
@@ -136,7 +146,7 @@ def plan_figures(plan, robot, spec, mass):
     }
 
 
-def landing_foot_targets(robot, spec):
+def landing_foot_targets(robot: RobotModel, spec: FlightSpec) -> dict[str, np.ndarray]:
     """Eq. 11's touch-down targets zhat_k of the feet: {side: (p [m], phi [rad]), shape (6,)}.
 
     Each foot's sole (the bottom face of its box, centre) where the end pose puts it on the

@@ -1,7 +1,15 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
 """The solvers for Eq. 10 by name, for configs and command lines."""
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
 from rotation_control.errors import unknown_choice
+
+if TYPE_CHECKING:
+    from rotation_control.planner.solution import TrajectorySolution
 
 
 def _ipopt(problem, x0=None):
@@ -17,7 +25,7 @@ def _gauss_newton(problem, x0=None):
 SOLVERS = {'ipopt': _ipopt, 'gauss_newton': _gauss_newton}
 
 
-def get_solver(name):
+def get_solver(name: str) -> Callable[..., TrajectorySolution]:
     """Solve function `name`(problem, x0=None) -> TrajectorySolution; ConfigError if unknown."""
     if name not in SOLVERS:
         raise unknown_choice('trajectory solver', name, SOLVERS)

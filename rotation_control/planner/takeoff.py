@@ -12,20 +12,28 @@ Landing re-plans Stage 3 from the actual end state of flight (:func:`replan_land
 Excursions are rotation vectors, wrapped to |phi| <= pi at every stage; the unwrapped total (Eq. 1)
 is in :meth:`FlightPlan.timeline`.
 """
+from __future__ import annotations
+
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control.errors import PlanningError
-from rotation_control.planner.ballistic import InertiaSchedule, integrate_flight
+from rotation_control.planner.ballistic import FlightResult, InertiaSchedule, integrate_flight
 from rotation_control.planner.centroidal_model import (ANGULAR, COM, EXCURSION, GRAVITY, LINEAR,
                                                        RADII, ROTATION, STATE_SIZE)
 from rotation_control.planner.ellipsoid import principal_moments_rows
 from rotation_control.planner.solvers import get_solver
 from rotation_control.planner.trajectory_problem import TrajectoryProblem
 
+if TYPE_CHECKING:
+    from rotation_control.planner.flight_spec import Body, FlightSpec
+    from rotation_control.planner.solution import TrajectorySolution
 
-def rest_state(body, pose_name, support):
+
+def rest_state(body: Body, pose_name: str, support: ArrayLike) -> np.ndarray:
     """y of `body` at rest in pose `pose_name` on the support centre `support` [m]."""
     pose = body.pose(pose_name)
     y = np.zeros(STATE_SIZE)
@@ -124,16 +132,16 @@ class FlightPlan:
         boundaries: stage start/end times [s] from now: (0, T1, T1 + T2, T1 + T2 + T3).
     """
 
-    takeoff: object
-    flight: object
-    landing: object
+    takeoff: TrajectorySolution
+    flight: FlightResult
+    landing: TrajectorySolution
     y0: np.ndarray
     ya: np.ndarray
     yb: np.ndarray
     y1: np.ndarray
-    boundaries: tuple
+    boundaries: tuple[float, float, float, float]
 
-    def timeline(self):
+    def timeline(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(t [s], y (k, 18) with Eq. 1's unwrapped excursion, forces (k, n, 3), stage (k,))."""
         T1, T12 = self.boundaries[1], self.boundaries[2]
         take, land, fl = self.takeoff, self.landing, self.flight
@@ -151,7 +159,8 @@ class FlightPlan:
         return t, y, forces, stage
 
 
-def plan_flight(spec, body, y0=None, solver=None):
+def plan_flight(spec: FlightSpec, body: Body, y0: ArrayLike | None = None,
+                solver: str | None = None) -> FlightPlan:
     """Plan a flight behavior (Fig. 3) for `body` from y0 (default: rest in the start pose)."""
     solve = get_solver(solver or spec.solver)
     support0 = np.zeros(3)
@@ -172,7 +181,8 @@ def plan_flight(spec, body, y0=None, solver=None):
                       boundaries=(0.0, T1, T1 + T2, T1 + T2 + T3))
 
 
-def replan_landing(spec, body, y_actual, solver=None):
+def replan_landing(spec: FlightSpec, body: Body, y_actual: ArrayLike,
+                   solver: str | None = None) -> TrajectorySolution:
     """Stage 3 again, from the actual end state of flight (strongly weighted) to y1."""
     support1 = np.asarray(spec.reference['landing_support'], dtype=float)
     y1 = rest_state(body, spec.end_pose, support1)

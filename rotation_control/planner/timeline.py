@@ -9,11 +9,17 @@ linearly between knots, the excursion orientation R_phi geodesically between the
 rotations (from each stage's own rotation vectors, |phi| <= pi, so the interpolation is
 well-defined across the wrap at pi). Times are from the plan's start [s]; world frame.
 """
+from __future__ import annotations
+
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rotation_control.planner import so3
+
+if TYPE_CHECKING:
+    from rotation_control.planner.takeoff import FlightPlan
 from rotation_control.planner.centroidal_model import (ANGULAR, COM, EXCURSION, LINEAR,
                                                        angular_velocity)
 
@@ -47,7 +53,7 @@ class PlanSample:
 class PlanTimeline:
     """Samples of a :class:`~.takeoff.FlightPlan` at any time."""
 
-    def __init__(self, plan):
+    def __init__(self, plan: FlightPlan) -> None:
         t, y, _, stage = plan.timeline()
         self.mass = float(plan.takeoff.problem.mass)
         self.boundaries = tuple(float(b) for b in plan.boundaries)
@@ -61,25 +67,25 @@ class PlanTimeline:
                                  [so3.exp(w) for w in wrapped[rows]]))
 
     @property
-    def duration(self):
+    def duration(self) -> float:
         """End of the landing stage [s]."""
         return self.boundaries[-1]
 
-    def stage_index(self, t):
+    def stage_index(self, t: float) -> int:
         """0, 1, 2 for take-off, flight, landing at time t [s]; 3 after the end."""
         _, t1, t2, t3 = self.boundaries
         return 0 if t < t1 else 1 if t < t2 else 2 if t <= t3 else 3
 
-    def stage_at(self, t):
+    def stage_at(self, t: float) -> str:
         """Name of the stage at time t [s]: a name of :data:`STAGES` or :data:`DONE`."""
         index = self.stage_index(t)
         return STAGES[index] if index < len(STAGES) else DONE
 
-    def knot_times(self):
+    def knot_times(self) -> np.ndarray:
         """The plan's own sample times [s], increasing, each once."""
         return np.unique(np.concatenate([times for times, *_ in self._stages]))
 
-    def sample(self, t):
+    def sample(self, t: float) -> PlanSample:
         """:class:`PlanSample` at time t [s] (clamped to [0, duration], stage DONE after)."""
         t = float(t)
         stage = self.stage_at(t)
