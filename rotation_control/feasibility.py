@@ -80,10 +80,9 @@ def feasibility_report(actuators, joint_names, joint_speed, tau, tau_command=Non
 
 
 def report_from_log(log, robot):
-    """The feasibility report of a run log.
+    """The feasibility report of a run log for `robot`, whose joints must be the log's.
 
-    (a dict from :func:`rotation_control.runlog.load_run` or ``Recorder.arrays()``) for `robot`,
-    whose joints must be the log's.
+    The log is a dict from :func:`rotation_control.runlog.load_run` or ``Recorder.arrays()``.
     """
     names = tuple(str(n) for n in np.asarray(log['joint_names']).tolist())
     if names != tuple(robot.joint_names):

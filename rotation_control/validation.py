@@ -238,10 +238,9 @@ KINDS = ('number', 'integer', 'boolean', 'text', 'config', 'robot_config', 'path
 
 
 def launch_argument(name, value, spec, where):
-    """Check launch argument `name` = `value`.
+    """Check launch argument `name` = `value` (YAML-typed) against its declaration `spec`.
 
-    (YAML-typed) against its declaration `spec` in graph file `where`; return the value in its
-    type.
+    `spec` is the declaration in graph file `where`; return the value in its type.
 
     A declaration is ``{default, description}`` and optionally ``choices: [...]``, ``min``,
     ``max``, ``above`` (exclusive minimum), ``check`` (a `module:function` the graph calls after

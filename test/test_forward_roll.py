@@ -137,10 +137,10 @@ def _offset_roll(robot, offsets):
                    '1.50 s for -1e-5), 4.17 and 4.25 rad in 10 s, 6.5 and 5.9 deg out of plane')
 @pytest.mark.parametrize('delta', [1e-5, -1e-5])
 def test_survives_a_small_asymmetry_at_the_start(robot, delta):
-    """A 1e-5 rad offset of one hip roll joint.
+    """A 1e-5 rad offset of one hip roll joint: the roll goes on and stays in the plane.
 
-    (MuJoCo's first step makes it about 1e-3 rad between the legs): the symmetry objective keeps
-    the roll going and in the plane.
+    MuJoCo's first step makes the offset about 1e-3 rad between the legs; the symmetry objective
+    keeps the roll going and in the plane.
     """
     report = _offset_roll(robot, {'l_hip_roll': delta})
     assert report['cycles'] >= MIN_CYCLES, report

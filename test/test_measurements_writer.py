@@ -58,10 +58,10 @@ def test_page_holds_the_figures_machine_commit_and_command(bus_run):
 
 
 def test_command_spells_out_every_option_and_reproduces_the_figures(bus_run, tmp_path):
-    """The printed command names each option with its value.
+    """The printed command names each option with its value and reproduces the figures.
 
-    (defaults included, output options left out), and running it gives the same figures (wire time
-    is deterministic).
+    Defaults included, output options left out; running it gives the same figures (wire time is
+    deterministic).
     """
     _, record, printed = bus_run
     words = shlex.split(record['command'])

@@ -194,9 +194,10 @@ def test_shm_cleaner_removes_only_unheld_new_files(tmp_path):
 
 
 def test_touching_set_is_that_of_each_geometry_lowest_point(robot):
-    """The supervisor's touching test for behaviors without a QP.
+    """The supervisor's touching test for behaviors without a QP agrees with lowest_point.
 
-    (all corners at once) names the same geometry as ContactGeometry.lowest_point, pose by pose.
+    Testing all corners at once, it names the same geometry as ContactGeometry.lowest_point, pose
+    by pose.
     """
     import pinocchio as pin
 

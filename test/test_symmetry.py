@@ -108,9 +108,9 @@ def test_rows_vanish_on_a_mirror_symmetric_state_and_feed_back_an_asymmetric_one
 
 
 def test_compiled_rows_match_the_numpy_pair_differences(robot):
-    """On an arbitrary (asymmetric) state the compiled rows are I_p.
+    """On an arbitrary (asymmetric) state the compiled rows are I_p (-kp d - kd d_dot).
 
-    (-kp d - kd d_dot) with d and d_dot from pair_differences, and A holds +I_p, -s I_p on each
+    With d and d_dot from pair_differences, and A holds +I_p, -s I_p on each
     pair's columns.
     """
     rng = np.random.default_rng(9)

@@ -112,8 +112,8 @@ def test_daqp_reports_an_infeasible_qp_and_starts_afresh(roll_qps):
 def test_daqp_finds_the_optimum_from_any_warm_start(roll_qps):
     """DAQP repairs a poor initial active set itself.
 
-    (why DaqpSolver makes no cold second attempt): from 20 random ones, each marking a random share
-    of the bounds and rows active, the same optimum as from scratch.
+    That is why DaqpSolver makes no cold second attempt: from 20 random ones, each marking a random
+    share of the bounds and rows active, the same optimum as from scratch.
     """
     qp = roll_qps[20][2].qp
     reference = DaqpSolver().solve(qp)
@@ -421,11 +421,12 @@ def _same_qp(a, b, rtol=1e-12):
 
 
 def test_compiled_assembly_equals_the_term_by_term_qp(robot, roll_qps):
-    """The controller's compiled torque-free QP.
+    """The controller's compiled torque-free QP is the QP the objectives' terms give.
 
-    (control/torque_free_assembly) is the QP that the objectives' terms give, built term by term
-    and by eliminating tau from the full QP, on every tick of a recorded roll, both passes; the
-    roll's symmetry objective (rows on a, not in the paper) is part of the compiled assembly.
+    The compiled one (control/torque_free_assembly) is the QP that the objectives' terms give,
+    built term by term and by eliminating tau from the full QP, on every tick of a recorded roll,
+    both passes; the roll's symmetry objective (rows on a, not in the paper) is part of the
+    compiled assembly.
     """
     from rotation_control.control.objectives.symmetry import SymmetryObjective
     from rotation_control.control.torque_elimination import (build_torque_free_problem,

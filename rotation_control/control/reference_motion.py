@@ -91,7 +91,8 @@ class ReferenceMotion:
     def released(self, phase):
         """Contact geometry indices released from control at `phase` [rad].
 
-        (mod the cycle if periodic), from the motion's ``release`` spans.
+        The phase is taken mod the cycle if the motion is periodic; the indices come from the
+        motion's ``release`` spans.
         """
         if self.periodic and self.phases is not None:
             phase = self.phases[0] + np.mod(phase - self.phases[0], self.phases[-1] - self.phases[0])

@@ -93,9 +93,9 @@ class BehaviorStep:
         return out.tau
 
     def _touching(self, q, touch_height):
-        """Names of the non-head geometry whose lowest point.
+        """Names of the non-head geometry whose lowest point is below ``touch_height``.
 
-        (``ContactGeometry.lowest_point``, up = z) is below ``touch_height``; every corner's height
+        The lowest point as ``ContactGeometry.lowest_point`` has it (up = z); every corner's height
         at once, from each moving joint's placement (the corners in their joint frame are constant,
         built once).
         """

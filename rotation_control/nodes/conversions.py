@@ -227,8 +227,8 @@ def _set_pose(pose, position, rotation):
 def centroidal_target(ns, sample, frame_id='odom'):
     """nav_msgs/Odometry of a flight-plan sample.
 
-    (:class:`~rotation_control.planner.timeline. PlanSample`): pose = CM [m] and R_phi, twist = CM
-    velocity [m/s] and omega [rad/s].
+    The sample is a :class:`~rotation_control.planner.timeline.PlanSample`: pose = CM [m] and
+    R_phi, twist = CM velocity [m/s] and omega [rad/s].
 
     Both header.frame_id and child_frame_id are `frame_id`: Odometry's twist is expressed in
     child_frame_id, and the plan's velocities are world-frame.

@@ -149,9 +149,9 @@ def encode_positions(tau, q, present_ticks, joints):
 
 
 def encode_gains(kp, kd, joints):
-    """{id: 6 bytes of Position D, I and P Gain}.
+    """{id: 6 bytes of Position D, I and P Gain} for stiffness `kp` and damping `kd`.
 
-    (addresses 80..85; I = 0) for stiffness `kp` [N·m/rad] and damping `kd` [N·m·s/rad].
+    `kp` in [N·m/rad], `kd` in [N·m·s/rad]; the gains are at addresses 80..85, with I = 0.
     """
     return {j.id: le(units.damping_to_d_gain(d, j.model), 2) + le(0, 2)
             + le(units.stiffness_to_p_gain(p, j.model), 2) for j, p, d in zip(joints, kp, kd)}

@@ -97,8 +97,9 @@ class EmulatorProcess:
     def call(self, target, method, *args, **kwargs):
         """Run ``target.method(*args, **kwargs)`` in the child.
 
-        ('bus', 'link', 'physics' or 'servo' with ``servo_id=``); return its result (or the
-        attribute's value, if it is not callable) or raise ServoError with the child's traceback.
+        `target` is 'bus', 'link', 'physics' or 'servo' (with ``servo_id=``); return its result (or
+        the attribute's value, if it is not callable) or raise ServoError with the child's
+        traceback.
         """
         self.conn.send((target, method, args, kwargs))
         status, value = self.conn.recv()

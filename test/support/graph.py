@@ -170,9 +170,9 @@ class Probe:
 
 
 def _deep(qos):
-    """`qos` with a reader history deep enough that a probe slower than the graph.
+    """`qos` with a reader history deep enough for a probe slower than the graph.
 
-    (its Python thread falls behind a fast lockstep graph) still records every message.
+    A probe whose Python thread falls behind a fast lockstep graph still records every message.
     """
     from rclpy.qos import DurabilityPolicy, QoSProfile
     if qos.durability == DurabilityPolicy.TRANSIENT_LOCAL:

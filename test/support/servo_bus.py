@@ -44,10 +44,9 @@ def servo_config(tmp):
 
 
 def start_emulator(procs, link, sim_stats, servos, timeout, *extra):
-    """Start the servo emulator with MuJoCo physics on pty `link` at RATE.
+    """Start the servo emulator with MuJoCo physics on pty `link` at RATE; wait until it serves.
 
-    (standing pose, statistics to `sim_stats`, bus config `servos`, `extra` arguments) and wait
-    until it serves.
+    Standing pose, statistics to `sim_stats`, bus config `servos`, `extra` arguments.
     """
     emulator = procs.start('emulator', [
         sys.executable, '-m', 'rotation_control.cli', 'servo-emulator', '--link', str(link),
