@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """ament_python package `rotation_control`; also installs with plain pip."""
 from glob import glob
 
@@ -41,6 +43,10 @@ TEST = [
     'rosbags>=0.10',          # an independent reader of our MCAP recordings
     'colcon-common-extensions>=0.3', 'colcon-ros>=0.5',   # the colcon build test
     'example-robot-data>=4.1',  # TALOS, the third-party humanoid of config/robots/talos.yaml
+    'flake8>=7',              # the linters an ament_python package runs, from PyPI:
+    'pydocstyle>=6.3',        # test/test_flake8.py and test/test_pep257.py
+    'mypy>=1.10',             # type hints of the public core API; test/test_mypy.py
+    'types-PyYAML>=6',        # ... with yaml's stubs
 ]
 # Third-party robot descriptions the example robot configs (config/robots/) load.
 ROBOTS = ['example-robot-data>=4.1']

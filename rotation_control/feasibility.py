@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Feasibility report: how close a run came to what its actuators can give (issue 16).
 
 Per joint, from the joint speeds and torques of a recording (a run log, or any tick series such
@@ -78,8 +80,10 @@ def feasibility_report(actuators, joint_names, joint_speed, tau, tau_command=Non
 
 
 def report_from_log(log, robot):
-    """The feasibility report of a run log (a dict from :func:`rotation_control.runlog.load_run`
-    or ``Recorder.arrays()``) for `robot`, whose joints must be the log's."""
+    """The feasibility report of a run log for `robot`, whose joints must be the log's.
+
+    The log is a dict from :func:`rotation_control.runlog.load_run` or ``Recorder.arrays()``.
+    """
     names = tuple(str(n) for n in np.asarray(log['joint_names']).tolist())
     if names != tuple(robot.joint_names):
         raise ConfigError(f'the run log\'s joints ({", ".join(names)}) are not those of the robot '

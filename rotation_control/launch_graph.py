@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Node graphs declared once in ``config/graphs/<name>.yaml``, and a launcher for them.
 
 The same file is read by ``launch/<name>.launch.py`` (ROS 2 ``launch``/``launch_ros``) and by
@@ -169,8 +171,11 @@ class Graph:
 
 
 def _argument_check(target, path):
-    """The function ``module:function`` an argument's ``check`` names: called with the value and
-    every argument's value, it raises ConfigError for a bad value before anything starts."""
+    """The function ``module:function`` an argument's ``check`` names.
+
+    Called with the value and every argument's value, it raises ConfigError for a bad value before
+    anything starts.
+    """
     import importlib
     module_name, _, function = str(target).partition(':')
     try:
@@ -396,8 +401,9 @@ class Launcher:
 
 # -- ROS 2 launch -----------------------------------------------------------------------------
 def launch_description(graph_name):
-    """A ``launch.LaunchDescription`` of graph `graph_name` for ``ros2 launch`` (needs ROS 2's
-    ``launch`` and ``launch_ros``, imported here only).
+    """A ``launch.LaunchDescription`` of graph `graph_name` for ``ros2 launch``.
+
+    Needs ROS 2's ``launch`` and ``launch_ros``, imported here only.
 
     Every graph argument becomes a ``DeclareLaunchArgument``; an ``OpaqueFunction`` resolves the
     graph with their values (the same :meth:`Graph.resolve` the launcher uses) and returns one

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Where the package's data (config/, urdf/, launch/) lives: source tree, pip prefix or ament index."""
 import os
 import sys
@@ -78,8 +80,11 @@ def robot_names():
 
 
 def robot_config_path(name):
-    """The robot config for `name`: a robot name (``humanoid``, ``hc1``; see :func:`robot_names`),
-    a file name under config/ (``humanoid.yaml``) or a path to a robot config YAML."""
+    """The robot config for `name`.
+
+    A robot name (``humanoid``, ``hc1``; see :func:`robot_names`), a file name under config/
+    (``humanoid.yaml``) or a path to a robot config YAML.
+    """
     path = Path(str(name))
     if path.is_file():
         return path

@@ -1,5 +1,9 @@
-"""The colcon path: ``colcon build`` of this package in a fresh workspace, then the installed
-entry points (``lib/rotation_control/*``) run from the install space with the data in
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""The colcon path.
+
+``colcon build`` of this package in a fresh workspace, then the installed entry points
+(``lib/rotation_control/*``) run from the install space with the data in
 ``share/rotation_control``, not from the source tree.
 
 colcon-common-extensions and colcon-ros come from PyPI (the test extras). The workspace gets a
@@ -17,8 +21,8 @@ import numpy as np
 import pytest
 import yaml
 
-from recording_support import read_all, stamp_ns
-from test_graph_support import ros_env, next_domain, wait_for
+from support.recording import read_all, stamp_ns
+from support.graph import ros_env, next_domain, wait_for
 
 REPO = Path(__file__).resolve().parents[1]
 NODES = ['hardware_interface', 'state_estimator', 'contact_supervisor', 'wbc_controller',
@@ -96,8 +100,10 @@ def test_installed_cli_runs_hold(install, tmp_path):
 
 
 def test_installed_composed_graph_and_recorder(install, tmp_path):
-    """The whole sim_roll graph in the installed ``rotation_control_nodes``, recorded by the
-    installed ``recorder``, with the graph file only the install space has."""
+    """The whole sim_roll graph in the installed ``rotation_control_nodes``.
+
+    Recorded by the installed ``recorder``, with the graph file only the install space has.
+    """
     prefix, env = install
     env = dict(env, **{k: v for k, v in ros_env(next_domain()).items()
                        if k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE', 'MUJOCO_GL',

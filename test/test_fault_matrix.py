@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Bus faults end to end: the servo_bringup graph on the emulator with MuJoCo, one fault at a time.
 
 One bring-up for the module (emulator with ``--physics mujoco`` and a ``--fault-file``, the real
@@ -22,10 +24,9 @@ import time
 import numpy as np
 import pytest
 
-from test_graph_support import Probe, Processes, log_text, next_domain, wait_for
-from test_servo_bringup import _read_lines, _servo_config, start_emulator
+from support.graph import Probe, Processes, log_text, next_domain, wait_for
+from support.servo_bus import RATE, read_lines, servo_config, start_emulator
 
-RATE = 60.0
 STARTUP = 120          # s: emulator and the graph's Python processes importing, on 2 busy cores
 SETTLE = 2.0           # s of controlled standing before the first fault
 FAULT_SERVO = 5
@@ -68,7 +69,7 @@ def graph(tmp_path_factory):
     link, sim_stats, hw_stats = tmp / 'ttyDXL', tmp / 'emulator.jsonl', tmp / 'hardware.json'
     fault_file = tmp / 'faults.txt'
     fault_file.write_text('')
-    servos = _servo_config(tmp)
+    servos = servo_config(tmp)
     domain = next_domain()
     procs = Processes(domain, tmp)
     probe = None
@@ -84,7 +85,7 @@ def graph(tmp_path_factory):
 
         def standing():
             assert launcher.poll() is None, log_text(launcher)[-3000:]
-            sim = _read_lines(sim_stats)
+            sim = read_lines(sim_stats)
             controlled = [s for s in sim if any(s['tau'])]
             return controlled and controlled[-1]['t'] - controlled[0]['t'] >= SETTLE
 
@@ -115,7 +116,8 @@ def test_no_fault_no_error(graph):
 
     A transfer retried now and then is tolerated (the driver counts it without a warning, see
     DriverSettings.warn_retries): on a shared CI machine a reply can come after the timeout.
-    The soak of docs/measurements/bus_latency.md checks missing replies over 10 minutes."""
+    The soak of docs/measurements/bus_latency.md checks missing replies over 10 minutes.
+    """
     from diagnostic_msgs.msg import DiagnosticStatus
     wait_for(lambda: graph['probe'].get('diag'), 10, what='/diagnostics')
     level, message, driver = _status(graph['probe'].latest('diag'))
@@ -129,8 +131,11 @@ def test_no_fault_no_error(graph):
 
 @pytest.mark.parametrize('kind', list(FAULTS))
 def test_fault(graph, kind):
-    """Inject one fault: ERROR on /diagnostics in the safe state (torque off), recovery with the
-    cause named, no process died."""
+    """Inject one fault.
+
+    ERROR on /diagnostics in the safe state (torque off), recovery with the cause named, no process
+    died.
+    """
     from diagnostic_msgs.msg import DiagnosticStatus
     lines, cause = FAULTS[kind]
     launcher = graph['launcher']
@@ -169,21 +174,24 @@ def test_fault(graph, kind):
     assert 'reconnect failed' not in message and 'failed:' not in message
     assert 'recovered from' in message or level == DiagnosticStatus.OK, message
     # torque came back on: the simulated robot is being driven again
-    n = len(_read_lines(graph['sim_stats']))
-    wait_for(lambda: len(_read_lines(graph['sim_stats'])) > n + 5, 30,
+    n = len(read_lines(graph['sim_stats']))
+    wait_for(lambda: len(read_lines(graph['sim_stats'])) > n + 5, 30,
              what='bus writes after the recovery')
-    assert _read_lines(graph['sim_stats'])[-1]['torque_on'] == 21
+    assert read_lines(graph['sim_stats'])[-1]['torque_on'] == 21
 
 
 def test_nothing_out_of_limits_reached_the_bus(graph):
-    """Through every fault: every torque applied to the simulated robot finite and within the
-    effort limits; no servo refused a write for a value beyond its limits (checked at exit in
-    test_graph_recording_says_how_it_ended)."""
+    """Through every fault.
+
+    Every torque applied to the simulated robot finite and within the effort limits; no servo
+    refused a write for a value beyond its limits (checked at exit in
+    test_graph_recording_says_how_it_ended).
+    """
     from rotation_control.model import RobotModel
     from rotation_control.servo import units
     from rotation_control.servo.config import load_bus_config
     robot = RobotModel.load()
-    sim = _read_lines(graph['sim_stats'])
+    sim = read_lines(graph['sim_stats'])
     tau = np.array([s['tau'] for s in sim])            # robot.joint_names order
     assert np.all(np.isfinite(tau)) and tau.shape[1] == robot.na
     # one Goal Current count of quantisation: a torque clipped to the limit rounds to the
@@ -197,8 +205,11 @@ def test_nothing_out_of_limits_reached_the_bus(graph):
 
 
 def test_graph_recording_says_how_it_ended(graph):
-    """SIGINT: the launcher exits 0 (every process cleanly); the hardware node's statistics file
-    is whole and says interrupted: SIGINT; the emulator refused no out-of-limit write."""
+    """SIGINT: the launcher exits 0 (every process cleanly).
+
+    The hardware node's statistics file is whole and says interrupted: SIGINT; the emulator refused
+    no out-of-limit write.
+    """
     launcher, emulator = graph['launcher'], graph['emulator']
     launcher.send_signal(signal.SIGINT)
     code = launcher.wait(timeout=60)

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control plan back_flip` on the real humanoid, and the planner benchmark."""
 import argparse
 
@@ -5,8 +7,6 @@ import numpy as np
 import pytest
 
 from rotation_control.cli import main
-
-pytest.importorskip('casadi')
 
 
 def test_plan_back_flip_writes_the_plan_and_reports_capacity(tmp_path, capsys):

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Fig. 3's landing re-plan, Eq. 11's end-effector path, and the planner config's errors."""
 import numpy as np
 import pytest
@@ -9,8 +11,6 @@ from rotation_control.planner.end_effector import (flat_on_ground, landing_targe
                                                    plan_end_effector)
 from rotation_control.planner.flight_spec import FlightSpec
 from rotation_control.planner.takeoff import plan_flight, replan_landing
-
-pytest.importorskip('casadi')
 
 
 @pytest.fixture(scope='module')

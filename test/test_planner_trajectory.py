@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Eq. 10 solved for the back flip's contact stages: dynamics, friction, end states, two solvers.
 
 The plan uses config/flight_planner.yaml's back_flip with its fallback body (plain numbers, no
@@ -11,8 +13,6 @@ from rotation_control.planner.centroidal_model import ANGULAR, COM, EXCURSION, F
 from rotation_control.planner.flight_spec import FlightSpec
 from rotation_control.planner.gauss_newton import solve_gauss_newton
 from rotation_control.planner.takeoff import plan_flight
-
-pytest.importorskip('casadi')
 
 # Tolerances of the independent re-integration (DOP853, rtol 1e-11) against the knot states.
 REINTEGRATION = {'com': 1e-5, 'excursion': 1e-5, 'linear_momentum': 1e-4,

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control run ... --mcap`: a recording ROS 2 tools read, equal to the run's log.
 
 Real runs in real processes (MuJoCo, the whole-body QP); read back by ``rosbags``, a reader
@@ -74,7 +76,8 @@ def test_forward_roll_recording_counts_and_rates_match_ticks(roll):
             ticks = np.flatnonzero(touching[:, k])
             f = np.array([[m.wrench.force.x, m.wrench.force.y, m.wrench.force.z] for _, m in msgs])
             np.testing.assert_allclose(f, log['contact_forces'][ticks, k], rtol=0, atol=1e-9)
-    arrows = [sum(1 for mk in m.markers if mk.type == 0 and mk.action == 0) for _, m in messages['/contact_markers']]
+    arrows = [sum(1 for mk in m.markers if mk.type == 0 and mk.action == 0)
+              for _, m in messages['/contact_markers']]
     np.testing.assert_array_equal(arrows, touching.sum(axis=1))
     assert len(messages['/diagnostics']) == int(np.ceil(DURATION))   # one per simulated second
     assert len(messages['/tf_static']) == 1

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Run logs survive: signals and exceptions leave a valid log that says how far the run got.
 
 Real ``rotation-control run`` processes are signalled (SIGTERM, SIGINT, SIGHUP; SIGINT also
@@ -16,7 +18,7 @@ import pytest
 
 from rotation_control.errors import ControlError, SimulationError
 from rotation_control.runlog import load_run
-from test_graph_support import ros_env, wait_for
+from support.graph import ros_env, wait_for
 
 STARTED = 'a signal (Ctrl-C) ends it'
 
@@ -104,8 +106,10 @@ class _Failing:
 
 @pytest.mark.parametrize('where', ['controller', 'simulator'])
 def test_exception_in_the_loop_leaves_a_valid_log(where, tmp_path):
-    """An exception in the behavior's command or the simulator's step at tick 10: the run
-    raises it, and the log holds the 9 ticks done with end_reason naming the error."""
+    """An exception in the behavior's command or the simulator's step at tick 10.
+
+    The run raises it, and the log holds the 9 ticks done with end_reason naming the error.
+    """
     from rotation_control.behaviors import make_behavior
     from rotation_control.model import RobotModel
     from rotation_control.runner import Runner

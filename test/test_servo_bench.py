@@ -1,5 +1,10 @@
-"""Bus timing: packet sizes against the e-Manual, computed wire time, the paced emulator, the
-`bench bus` and `servo-emulator` commands."""
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""Bus timing.
+
+Packet sizes against the e-Manual, computed wire time, the paced emulator, the `bench bus` and
+`servo-emulator` commands.
+"""
 import argparse
 
 import pytest

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Servo bring-up: the real-hardware graph against the servo emulator backed by MuJoCo.
 
 `rotation-control servo-emulator --physics mujoco` serves the 21 servos on a pty (the humanoid
@@ -20,14 +22,12 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from test_graph_support import (Probe, Processes, diagnostics_values, log_text, next_domain,
-                                wait_for)
+from support.graph import Probe, Processes, diagnostics_values, log_text, next_domain, wait_for
+from support.servo_bus import RATE, read_lines, servo_config, start_emulator
 
-RATE = 60.0        # Hz: the QP pipeline keeps up free-running on a loaded 2-core machine
 HOLD = 6.0         # s of simulated standing after the first controller command
 STARTUP = 60       # s: emulator and five Python processes importing pinocchio and MuJoCo
 FEET = {'l_foot', 'r_foot'}
-REPLY_TIMEOUT = 0.05   # s, the driver's reply timeout against the emulator
 ARM_TICKS = 60         # commands in time in a row before the first torque is written
 # A command stays valid 0.5 s here (a watchdog like the servos' own Bus Watchdog) instead of the
 # graph's 3 ticks: in about one run in three the composed control process goes 0.3-0.5 s without
@@ -97,8 +97,10 @@ def test_flat_foot_twist_matches_the_change_of_pose(robot):
 
 
 def test_flat_foot_support_moves_to_the_foot_left_on_the_ground(robot):
-    """Lift the support foot (bend its knee): the other foot becomes the support, and the
-    estimate of the base does not jump at the switch."""
+    """Lift the support foot (bend its knee).
+
+    The other foot becomes the support, and the estimate of the base does not jump at the switch.
+    """
     from rotation_control.estimation import FlatFootEstimator
     q0 = robot.standing_configuration('stand')
     est = FlatFootEstimator(robot)
@@ -117,35 +119,11 @@ def test_flat_foot_support_moves_to_the_foot_left_on_the_ground(robot):
 
 
 # -- the bring-up through the graph ---------------------------------------------------------------
-def _read_lines(path):
-    if not path.exists():
-        return []
-    lines = path.read_text().splitlines()
-    out = []
-    for line in lines:
-        try:
-            out.append(json.loads(line))
-        except json.JSONDecodeError:   # the line being written
-            pass
-    return out
-
-
-def _servo_config(tmp):
-    """config/servos.yaml with a reply timeout for an emulator sharing 2 loaded cores with the
-    graph (the servos' 4 ms is for a USB adapter; the physics tests of the driver use 50 ms)."""
-    import yaml
-
-    from rotation_control.config_files import load_yaml
-    config, _ = load_yaml('servos.yaml')
-    config['driver']['timeout'] = REPLY_TIMEOUT
-    path = tmp / 'servos.yaml'
-    path.write_text(yaml.safe_dump(config))
-    return path
-
-
 def _topics():
-    """What the probe listens to: the 1 Hz diagnostics and /odom (kept light: the probe shares
-    the two cores with the graph)."""
+    """What the probe listens to.
+
+    The 1 Hz diagnostics and /odom (kept light: the probe shares the two cores with the graph).
+    """
     from diagnostic_msgs.msg import DiagnosticArray
     from nav_msgs.msg import Odometry
 
@@ -154,28 +132,19 @@ def _topics():
             'odom': (Odometry, '/odom', qos.STATE)}
 
 
-
-def start_emulator(procs, link, sim_stats, servos, timeout, *extra):
-    """Start the servo emulator with MuJoCo physics on pty `link` at RATE (standing pose,
-    statistics to `sim_stats`, bus config `servos`, `extra` arguments) and wait until it serves."""
-    emulator = procs.start('emulator', [
-        sys.executable, '-m', 'rotation_control.cli', 'servo-emulator', '--link', str(link),
-        '--physics', 'mujoco', '--control-dt', repr(1.0 / RATE), '--pose', 'stand',
-        '--stats', str(sim_stats), '--config', str(servos), *extra])
-    wait_for(lambda: 'Ctrl-C to stop' in log_text(emulator), timeout,
-             what='the emulator to serve its pty')
-    return emulator
-
 @pytest.fixture(scope='module', params=['current', 'current_based_position'])
 def bringup(request, tmp_path_factory):
-    """Run the whole bring-up once per operating mode of the servos: emulator, graph, HOLD s of
-    standing, SIGINT. Returns what the tests assert on. In current mode the servos apply the
-    controller's torques; in current-based position mode their own loop (emulated at every
-    MuJoCo substep) follows the controller's torque-consistent targets with its gains."""
+    """Run the whole bring-up once per operating mode of the servos.
+
+    Emulator, graph, HOLD s of standing, SIGINT. Returns what the tests assert on. In current mode
+    the servos apply the controller's torques; in current-based position mode their own loop
+    (emulated at every MuJoCo substep) follows the controller's torque-consistent targets with its
+    gains.
+    """
     mode = request.param
     tmp = tmp_path_factory.mktemp(f'servo_bringup_{mode}')
     link, sim_stats, hw_stats = tmp / 'ttyDXL', tmp / 'emulator.jsonl', tmp / 'hardware.json'
-    servos = _servo_config(tmp)
+    servos = servo_config(tmp)
     domain = next_domain()
     procs = Processes(domain, tmp)
     probe = None
@@ -219,7 +188,7 @@ def bringup(request, tmp_path_factory):
             emulator.send_signal(signal.SIGUSR1)
             time.sleep(1.0)
             emulator_code = None
-        sim = _read_lines(sim_stats)
+        sim = read_lines(sim_stats)
         yield {'sim': sim, 'hardware': json.loads(hw_stats.read_text()),
                'probe': probe, 'diag': diag_before, 'odom': odom, 'launcher_code': launcher_code,
                'launcher_log': launcher_log, 'emulator_code': emulator_code, 'mode': mode,
@@ -236,9 +205,11 @@ def _controlled(sim):
 
 
 def test_torque_comes_on_from_the_present_pose(bringup, robot):
-    """Torque on with goal current 0 at the pose the robot stands in; the first command written
-    is the controller's for that pose (no jump: joints within 0.01 rad of it, torques those that
-    hold the robot up later)."""
+    """Torque on with goal current 0 at the pose the robot stands in.
+
+    The first command written is the controller's for that pose (no jump: joints within 0.01 rad of
+    it, torques those that hold the robot up later).
+    """
     sim = bringup['sim']
     q_pose = robot.pose('stand')
     np.testing.assert_allclose(sim[0]['q'], q_pose, atol=1e-6)    # before any bus write
@@ -264,8 +235,11 @@ def test_torque_comes_on_from_the_present_pose(bringup, robot):
 
 
 def test_the_humanoid_stays_standing(bringup):
-    """For HOLD s of simulated time: CM height within 5 % of the start, only the feet touch the
-    ground, the base stays upright and over its start."""
+    """For HOLD s of simulated time.
+
+    CM height within 5 % of the start, only the feet touch the ground, the base stays upright and
+    over its start.
+    """
     sim = bringup['sim']
     k = _controlled(sim)
     run = sim[k:]
@@ -301,8 +275,10 @@ def test_estimator_without_imu_follows_the_simulated_base(bringup):
 
 
 def test_loop_rate_fallbacks_and_diagnostics_ok(bringup):
-    """The bus loop runs at RATE with controller commands on nearly every tick; /diagnostics
-    reports OK with the driver active and no bus faults."""
+    """The bus loop runs at RATE with controller commands on nearly every tick.
+
+    /diagnostics reports OK with the driver active and no bus faults.
+    """
     from diagnostic_msgs.msg import DiagnosticStatus
     hw = bringup['hardware']
     run = bringup['sim'][_controlled(bringup['sim']):-1]
@@ -327,9 +303,12 @@ def test_loop_rate_fallbacks_and_diagnostics_ok(bringup):
 
 
 def test_position_loops_got_the_controllers_gains(bringup):
-    """Current-based position mode: the hardware node took the controller's latched gains once
-    and the driver wrote them to the servos' gain registers once; in current mode the driver
-    writes none (the gains are still received, and unused)."""
+    """Current-based position mode.
+
+    The hardware node took the controller's latched gains once and the driver wrote them to the
+    servos' gain registers once; in current mode the driver writes none (the gains are still
+    received, and unused).
+    """
     hw = bringup['hardware']
     driver = json.loads(diagnostics_values(bringup['diag'])['driver'])
     assert hw.get('gains_received') == 1

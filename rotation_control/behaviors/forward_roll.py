@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`forward_roll`: continuous forward rolls, Sections V and VIII-A.
 
 As in the paper, the rotation is asked for once: a desired angular velocity about the lateral
@@ -104,6 +106,7 @@ class ForwardRollBehavior(QpBehavior):
                        blend=self.motion.blend_poses(self.reference_time, self.window))
 
     def log_values(self):
+        """The base behavior's log values and the reference motion's time [s]."""
         values = super().log_values()
         values['reference_time'] = self.reference_time
         return values

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`rotation-control bench graph`: the node graph's timing with real processes and real DDS.
 
 Three runs of sim_roll (MuJoCo, loopback DDS, a domain of its own), each measured by the
@@ -99,7 +101,6 @@ class _StageProbe:
 
     def close(self):
         """Stop; return the median time of each stage [ms] over ticks seen on every topic."""
-        import numpy as np
         self._stop.set()   # stop spinning first: a shutdown under a waiting executor can hang
         self.thread.join(timeout=2)
         self.executor.shutdown(timeout_sec=1.0)

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The `rotation-control` command: one process running the core for demos, runs and benchmarks.
 
 Each subcommand is a module of this package with a ``register(subparsers)`` function that adds its
@@ -17,6 +19,7 @@ class Parser(argparse.ArgumentParser):
     """argparse with its errors as one paragraph (no usage block), exit 2 (subparsers too)."""
 
     def error(self, message):
+        """Exit 2 with `message` on one line and a pointer to --help."""
         message = ' '.join(message.split())
         self.exit(EXIT_BAD_INPUT, f'{self.prog}: error: {message}; see {self.prog} --help\n')
 

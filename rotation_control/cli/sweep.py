@@ -1,5 +1,9 @@
-"""`rotation-control sweep BEHAVIOR --trials N --perturb SPEC --sim SIM --out DIR`: seeded
-perturbed runs in parallel on Dask (docs/sweep.md)."""
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""`rotation-control sweep BEHAVIOR --trials N --perturb SPEC --sim SIM --out DIR`.
+
+Seeded perturbed runs in parallel on Dask (docs/sweep.md).
+"""
 import json
 import shlex
 import sys

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Keyframed reference motions and the blend-pose selection of Sections V-C and VIII-A.
 
 A motion is a list of keyframes (time [s], joint angles by name [rad], and optionally the
@@ -98,8 +100,11 @@ class ReferenceMotion:
         return float(np.interp(phase, self.phases, self.times))
 
     def released(self, phase):
-        """Contact geometry indices released from control at `phase` [rad] (mod the cycle if
-        periodic), from the motion's ``release`` spans."""
+        """Contact geometry indices released from control at `phase` [rad].
+
+        The phase is taken mod the cycle if the motion is periodic; the indices come from the
+        motion's ``release`` spans.
+        """
         if self.periodic and self.phases is not None:
             phase = self.phases[0] + np.mod(phase - self.phases[0], self.phases[-1] - self.phases[0])
         return sorted({k for (a, b), ks in self.release if a <= phase < b for k in ks})

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The whole-body QP without its torques: Eq. 2's joint rows substituted, Section V.
 
 The dynamics (Eq. 2) have one row per joint that holds the joint's torque alone,
@@ -27,8 +29,9 @@ from rotation_control.control.wbc_problem import QpMatrices, build_problem
 
 @dataclass
 class TorqueFreeProblem(QpMatrices):
-    """The whole-body QP over y = (gamma, a, lambda): x = (tau, gamma, a, lambda) without its
-    leading tau block.
+    """The whole-body QP over y = (gamma, a, lambda).
+
+    X = (tau, gamma, a, lambda) without its leading tau block.
 
     Its inequalities are the friction pyramid rows, then the effort limits on T y + t0. ``T`` and
     ``t0`` give the torques; ``full`` is the full WbcProblem (built on first use when this one

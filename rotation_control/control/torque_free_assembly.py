@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The whole-body QP the controller's solver gets, and the one dispatch that builds it.
 
 :func:`assemble` builds the torque-free QP over y = (gamma, a, lambda) in one compiled (numba)

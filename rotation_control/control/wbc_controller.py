@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The whole-body controller: Section V's QP, run twice per tick by the Section VI supervisor.
 
 One tick: dynamics terms once (pinocchio: M with armature, nonlinear effects, Jacobians, centroidal
@@ -37,9 +39,13 @@ from rotation_control.indices import centroidal_state
 from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 
+
 def load_config(overrides=None, name='wbc.yaml', robot=None):
-    """The controller config of config/wbc.yaml with, per key, the robot config's ``controller``
-    section (`robot`'s per-robot settings, e.g. its servo gains) and then `overrides` merged in."""
+    """The controller config of config/wbc.yaml with, per key.
+
+    The robot config's ``controller`` section (`robot`'s per-robot settings, e.g. its servo gains)
+    and then `overrides` merged in.
+    """
     cfg, path = load_yaml(name)
     layers = [((robot.controller if robot is not None else {}),
                getattr(robot, 'config_file', str(path))), (overrides or {}, str(path))]
@@ -58,8 +64,11 @@ GAIN_PAIRS = (('kp', 'kd'), ('natural_frequency', 'damping_ratio'))
 
 
 def _merge_section(base, layer):
-    """`layer` over `base`; gains given one way (kp/kd or natural frequency/damping ratio) drop
-    the other way's from `base`, so the later layer's gains are the ones used."""
+    """`layer` over `base`.
+
+    Gains given one way (kp/kd or natural frequency/damping ratio) drop the other way's from
+    `base`, so the later layer's gains are the ones used.
+    """
     merged = dict(base)
     for given, other in (GAIN_PAIRS, GAIN_PAIRS[::-1]):
         if any(k in layer for k in given):
@@ -74,8 +83,11 @@ def _merge_section(base, layer):
 
 
 def _resolve_gains(cfg, where):
-    """kp = w^2 [1/s^2], kd = 2 zeta w [1/s] for sections given as natural_frequency w [rad/s]
-    and damping_ratio zeta (default 1)."""
+    """kp = w^2 [1/s^2].
+
+    Kd = 2 zeta w [1/s] for sections given as natural_frequency w [rad/s] and damping_ratio zeta
+    (default 1).
+    """
     for key, section in cfg.items():
         if isinstance(section, dict) and 'natural_frequency' in section:
             w = float(section.pop('natural_frequency'))
@@ -130,8 +142,11 @@ class ControllerOutput:
 
     @property
     def problem(self):
-        """The pass-2 (or failing) full WbcProblem, x = (tau, gamma, a, lambda), for inspection
-        and failure reports (built on first use when the solver got the torque-free QP)."""
+        """The pass-2 (or failing) full WbcProblem, x = (tau, gamma, a, lambda).
+
+        For inspection and failure reports (built on first use when the solver got the torque-free
+        QP).
+        """
         return self.qp.full if isinstance(self.qp, TorqueFreeProblem) else self.qp
 
 
@@ -179,8 +194,10 @@ class WholeBodyController:
         return now
 
     def _warm_up(self):
-        """Load the compiled kernels (numba; compiled and cached on disk on first use) now, with
-        the robot standing, instead of in the first control tick (hundreds of ms)."""
+        """Load the compiled kernels (numba; compiled and cached on disk on first use) now.
+
+        With the robot standing, instead of in the first control tick (hundreds of ms).
+        """
         robot = self.robot
         q, v = robot.standing_configuration(), np.zeros(robot.nv)
         centroidal = centroidal_state(robot, q, v)
@@ -344,8 +361,10 @@ class WholeBodyController:
 
 @njit
 def dynamics_terms(M_upper, nle, damping, v, dAg):
-    """(M, h, Ag_dot v, diag of M's joint block) from pinocchio's terms: M from the upper
-    triangle pinocchio fills, h = nonlinear effects + the joints' viscous damping."""
+    """(M, h, Ag_dot v, diag of M's joint block) from pinocchio's terms.
+
+    M from the upper triangle pinocchio fills, h = nonlinear effects + the joints' viscous damping.
+    """
     nv = M_upper.shape[0]
     M = np.empty((nv, nv))
     for i in range(nv):
@@ -358,8 +377,11 @@ def dynamics_terms(M_upper, nle, damping, v, dAg):
 
 
 def hold_position(robot, q):
-    """Joint targets that hold where the robot is: its present angles within the limits (where
-    finite; the middle of the range where not, or without a state)."""
+    """Joint targets that hold where the robot is.
+
+    Its present angles within the limits (where finite; the middle of the range where not, or
+    without a state).
+    """
     middle = 0.5 * (robot.lower + robot.upper)
     if q is None:
         return middle

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The whole-body QP of Section V, built apart from its solution so tests can inspect it.
 
     min_x  sum_k 1/2 ||A_k x - b_k||^2_{W_k}               (objectives, incl. 1/2 ||v_{t+h}||^2_Wv)
@@ -11,8 +13,11 @@
 The envelope and speed limit are the actuators' (model/actuator.py, control/actuator_limits.py).
 In ProxSuite's form: min 1/2 x^T H x + g^T x, A x = b, l <= C x <= u, lb <= x <= ub.
 """
+from __future__ import annotations
+
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -21,6 +26,12 @@ from rotation_control._jit import njit
 from rotation_control.control.actuator_limits import torque_bounds
 from rotation_control.control.qp_variables import QpVariables
 
+if TYPE_CHECKING:
+    from rotation_control.control.contact_points import ContactPoints
+    from rotation_control.control.targets import Targets
+    from rotation_control.indices import CentroidalState
+    from rotation_control.model import RobotModel
+
 FRICTION_ROWS = 4  # per point: +-t1 - mu n <= 0, +-t2 - mu n <= 0
 
 
@@ -28,7 +39,7 @@ FRICTION_ROWS = 4  # per point: +-t1 - mu n <= 0, +-t2 - mu n <= 0
 class ControlContext:
     """Everything the objectives and constraints read at one tick (computed once per tick)."""
 
-    robot: object
+    robot: RobotModel
     q: np.ndarray
     v: np.ndarray
     dt: float
@@ -37,7 +48,7 @@ class ControlContext:
     Ag: np.ndarray           # centroidal momentum matrix, (6, nv)
     Ag_bias: np.ndarray      # Ag_dot v, (6,)
     joint_inertia: np.ndarray  # diag of M over the actuated joints, (na,)
-    centroidal: object       # CentroidalState
+    centroidal: CentroidalState
     excursion_rotation: np.ndarray  # R_phi, (3, 3)
     targets: object          # Targets
     points: object           # ContactPoints offered to the QP
@@ -45,8 +56,8 @@ class ControlContext:
     joint_limit_margin: float = None   # rad kept clear of each position limit (config/wbc.yaml)
     joint_limit_horizon: float = None  # s over which the new joint rate may approach a limit (dt)
     relax_joint_limits: bool = False   # drop the joint-limit bounds (the retry of an infeasible QP)
-    fixed: object = None     # the contact-independent QP part, shared by both passes (a FixedBlock,
-                             # or the compiled assembly's inputs: control/torque_free_assembly)
+    fixed: Any = None        # the contact-independent QP part, shared by both passes (a FixedBlock,
+    # or the compiled assembly's inputs: control/torque_free_assembly)
 
     def with_points(self, points):
         """The same tick with another set of contact points."""
@@ -74,8 +85,10 @@ class QpMatrices:
         return 0.5 * x @ self.H @ x + self.g @ x
 
     def residuals(self, x):
-        """Constraint violations of x: the equalities (Eq. 2, max abs), the inequalities and the
-        bounds (max positive)."""
+        """Constraint violations of x.
+
+        The equalities (Eq. 2, max abs), the inequalities and the bounds (max positive).
+        """
         cx = self.C @ x
         return {
             'dynamics': float(np.abs(self.A @ x - self.b).max()) if self.b.size else 0.0,
@@ -98,7 +111,9 @@ class WbcProblem(QpMatrices):
 
 
 def joint_acceleration_bounds(ctx, margin=None, horizon=None):
-    """Bounds on joint accelerations keeping q + H (v + h a) within the limits (minus `margin` rad).
+    """Bounds on joint accelerations keeping q + H (v + h a) within the limits.
+
+    Minus `margin` rad.
 
     H is the horizon over which the new joint rate v + h a may carry the joint towards a limit; with
     H = h (the default) this is the position after the step, q + h (v + h a). A longer H is a
@@ -122,7 +137,8 @@ def _acceleration_bounds(q, v, lower, upper, margin, horizon, h, effort, inertia
 
     Besides the position limits (left out when `relax`), the joint speed after the step,
     v + h a, stays within the actuator's speed limit (a Dynamixel's no-load speed: beyond it the
-    servo cannot drive; issue 16) in every case."""
+    servo cannot drive; issue 16) in every case.
+    """
     na = lower.shape[0]
     a_lo, a_hi = np.empty(na), np.empty(na)
     for i in range(na):

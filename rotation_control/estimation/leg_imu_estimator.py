@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Floating-base estimate from the IMU and leg kinematics.
 
 Orientation and angular velocity come from the IMU. On the ground (the accelerometer reads more
@@ -32,8 +34,11 @@ class LegImuEstimator:
         self.in_flight = False
 
     def _lowest(self, q):
-        """((geometry, corner), point): the lowest corner of any candidate, or a sphere's lowest
-        point, relative to the base origin in world axes."""
+        """((geometry, corner), point).
+
+        The lowest corner of any candidate, or a sphere's lowest point, relative to the base origin
+        in world axes.
+        """
         pin.forwardKinematics(self.robot.model, self.robot.data, q)
         corners = [c.lowest_corner(self.robot.data.oMi[c.joint_id]) for c in self.contacts]
         k = int(np.argmin([point[2] for _, point in corners]))

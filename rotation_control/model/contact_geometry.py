@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Candidate contact geometry: every collision shape of the URDF, as points with a radius.
 
 Each collision shape pinocchio loads becomes a set of points in its primitive frame plus one

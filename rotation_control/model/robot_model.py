@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """RobotModel: any humanoid URDF with a free-floating base, loaded into pinocchio with its config.
 
 Conventions (pinocchio's, used everywhere in this package):
@@ -6,11 +8,15 @@ Conventions (pinocchio's, used everywhere in this package):
     BASE frame [rad/s], joint velocities [rad/s]). Joint order is pinocchio's depth-first order;
     ``joint_names`` lists it. World frame: REP-103, z up, gravity (0, 0, -9.81).
 """
+from __future__ import annotations
+
 import fnmatch
+from collections.abc import Mapping
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike
 import pinocchio as pin
 
 from rotation_control.config_files import load_yaml, require
@@ -58,7 +64,8 @@ class RobotModel:
     Build with :meth:`load` (a robot config file) or :meth:`from_config` (a parsed mapping).
     """
 
-    def __init__(self, urdf_file, config, config_file='<config>'):
+    def __init__(self, urdf_file: str | Path, config: dict, config_file: str | Path = '<config>'
+                 ) -> None:
         self.config_file = str(config_file)
         self.urdf_path = Path(urdf_file)
         self.urdf_text = self.urdf_path.read_text()
@@ -122,9 +129,12 @@ class RobotModel:
 
     # -- construction helpers -------------------------------------------------------------------
     @classmethod
-    def load(cls, config='humanoid'):
-        """Load a robot config and its URDF: a robot name (``humanoid`` is RC-1, ``hc1`` HC-1),
-        a file name under config/, or a path (:func:`rotation_control.resources.robot_config_path`)."""
+    def load(cls, config: str | Path = 'humanoid') -> RobotModel:
+        """Load a robot config and its URDF.
+
+        A robot name (``humanoid`` is RC-1, ``hc1`` HC-1), a file name under config/, or a path
+        (:func:`rotation_control.resources.robot_config_path`).
+        """
         data, path = load_yaml(robot_config_path(config))
         return cls.from_config(data, path)
 
@@ -232,8 +242,11 @@ class RobotModel:
         return [k for side in sorted(self.feet) for k in self.link_contacts(self.feet[side])]
 
     def _apply_actuators(self, config):
-        """Armature and viscous damping per joint: the URDF's damping, the servo models' armature
-        (if a servo config is named), then the robot config's ``armature`` and ``damping``."""
+        """Armature and viscous damping per joint.
+
+        The URDF's damping, the servo models' armature (if a servo config is named), then the robot
+        config's ``armature`` and ``damping``.
+        """
         self.armature = np.zeros(self.na)
         self.damping = np.array(self.model.damping[BASE_DOFS:])
         self.torque_resolution = np.zeros(self.na)  # N·m per command count; 0 = continuous
@@ -246,10 +259,13 @@ class RobotModel:
         self.model.armature[BASE_DOFS:] = self.armature
         self._build_actuators(config, facts_of)
 
-    def joint_settings(self, spec, key, current):
-        """Per-joint values, shape (na,), from a robot config mapping {joint name or fnmatch
-        pattern: value, default: value}: an exact name wins over a pattern, a pattern over
-        ``default``, ``default`` over `current` (the value without the setting)."""
+    def joint_settings(self, spec: float | dict, key: str, current: ArrayLike) -> np.ndarray:
+        """Per-joint values, shape (na,).
+
+        From a robot config mapping {joint name or fnmatch pattern: value, default: value}: an
+        exact name wins over a pattern, a pattern over ``default``, ``default`` over `current` (the
+        value without the setting).
+        """
         if not isinstance(spec, dict):
             spec = {'default': spec}
         out = np.array(current, dtype=float)
@@ -271,8 +287,10 @@ class RobotModel:
         return out
 
     def _apply_servos(self, config):
-        """Armature and torque resolution per joint from the servo config's Dynamixel models;
-        returns each servo joint's datasheet facts by joint name."""
+        """Armature and torque resolution per joint from the servo config's Dynamixel models.
+
+        Returns each servo joint's datasheet facts by joint name.
+        """
         facts_of = {}
         servos, servo_path = load_yaml(config['servos'])
         models, models_path = load_yaml(servos.get('models', 'dynamixel_models.yaml'))
@@ -301,7 +319,7 @@ class RobotModel:
                                          self.config_file)
 
     # -- queries -------------------------------------------------------------------------------
-    def joint_index(self, name):
+    def joint_index(self, name: str) -> int:
         """Index of actuated joint `name` in joint-space vectors (tau, joint part of v minus 6)."""
         try:
             return self.joint_names.index(name)
@@ -309,11 +327,11 @@ class RobotModel:
             raise ModelError(f"unknown joint '{name}'; joints: {', '.join(self.joint_names)}") from None
 
     @property
-    def pose_names(self):
+    def pose_names(self) -> tuple[str, ...]:
         """Names of the poses in the robot config."""
         return tuple(self._poses)
 
-    def joint_vector(self, values, default=0.0):
+    def joint_vector(self, values: Mapping[str, float], default: float = 0.0) -> np.ndarray:
         """Joint-space vector, shape (na,), from a mapping joint name -> value."""
         self._check_joints(values, 'joint values')
         out = np.full(self.na, float(default))
@@ -321,14 +339,15 @@ class RobotModel:
             out[self.joint_names.index(name)] = float(value)
         return out
 
-    def pose(self, name):
+    def pose(self, name: str) -> np.ndarray:
         """Joint angles [rad] of a named pose, shape (na,)."""
         if name not in self._poses:
             raise ModelError(f"{self.config_file}: unknown pose '{name}'; poses: "
                              f"{', '.join(self._poses) or '(none)'}")
         return self.joint_vector(self._poses[name])
 
-    def configuration(self, joints, base_position=(0, 0, 0), base_quaternion_xyzw=(0, 0, 0, 1)):
+    def configuration(self, joints: ArrayLike, base_position: ArrayLike = (0, 0, 0),
+                      base_quaternion_xyzw: ArrayLike = (0, 0, 0, 1)) -> np.ndarray:
         """Full configuration q, shape (nq,), from joint angles and a base placement."""
         q = np.zeros(self.nq)
         q[:3] = base_position
@@ -336,16 +355,19 @@ class RobotModel:
         q[7:] = joints
         return q
 
-    def standing_configuration(self, pose='stand', clearance=0.0):
+    def standing_configuration(self, pose: str = 'stand', clearance: float = 0.0) -> np.ndarray:
         """q with the named pose's joints, base upright, lowest contact point `clearance` above z=0."""
         q = self.configuration(self.pose(pose))
         q[2] += clearance - self.lowest_point(q)[2]
         return q
 
     @property
-    def height(self):
-        """Vertical extent [m] of the contact geometry with every joint at 0 (the robot's size, for
-        settings given as fractions of it: e.g. config/wbc.yaml's zero-work weight)."""
+    def height(self) -> float:
+        """Vertical extent [m] of the contact geometry with every joint at 0.
+
+        The robot's size, for settings given as fractions of it: e.g. config/wbc.yaml's zero-work
+        weight.
+        """
         if getattr(self, '_height', None) is None:
             q = self.configuration(np.zeros(self.na))
             pin.forwardKinematics(self.model, self.data, q)
@@ -354,7 +376,7 @@ class RobotModel:
             self._height = float(top - self.lowest_point(q)[2])
         return self._height
 
-    def lowest_point(self, q):
+    def lowest_point(self, q: np.ndarray) -> np.ndarray:
         """Lowest point of all contact geometry in the world at configuration q, shape (3,)."""
         pin.forwardKinematics(self.model, self.data, q)
         points = [c.lowest_point(self.data.oMi[c.joint_id]) for c in self.contacts]
@@ -375,6 +397,6 @@ class RobotModel:
         raise ModelError(f"unknown contact '{name}'; contacts: {', '.join(names)}")
 
     @property
-    def contact_names(self):
+    def contact_names(self) -> tuple[str, ...]:
         """Names of the candidate contacts, in order."""
         return tuple(c.name for c in self.contacts)

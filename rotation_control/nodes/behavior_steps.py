@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """One tick of a behavior split the way the graph splits it (no rclpy).
 
 The contact supervisor node asks :meth:`BehaviorStep.active_contacts` (Section VI's first pass);
@@ -119,9 +121,12 @@ class BehaviorStep:
         return out.tau
 
     def _touching(self, q, touch_height):
-        """Names of the non-head geometry whose lowest point (``ContactGeometry.lowest_point``,
-        up = z) is below ``touch_height``; every corner's height at once, from each moving
-        joint's placement (the corners in their joint frame are constant, built once)."""
+        """Names of the non-head geometry whose lowest point is below ``touch_height``.
+
+        The lowest point as ``ContactGeometry.lowest_point`` has it (up = z); every corner's height
+        at once, from each moving joint's placement (the corners in their joint frame are constant,
+        built once).
+        """
         import pinocchio as pin
         pin.forwardKinematics(self.robot.model, self.robot.data, q)
         if self._heights is None:
@@ -161,8 +166,11 @@ def shared_step(key, make):
 
 
 class _CornerHeights:
-    """Lowest height of each contact geometry: its box corners (or sphere centre, less the
-    radius) in its joint's frame, placed by that joint's world placement."""
+    """Lowest height of each contact geometry.
+
+    Its box corners (or sphere centre, less the radius) in its joint's frame, placed by that
+    joint's world placement.
+    """
 
     def __init__(self, contacts):
         self.names = [c.name for c in contacts]

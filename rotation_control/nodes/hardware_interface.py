@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """`hardware_interface`: the robot (a simulator or the servo bus) as a lifecycle node.
 
 configure: load the robot and the backend (open the port); activate: start ticking; deactivate:
@@ -103,8 +105,11 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
         return TransitionCallbackReturn.SUCCESS
 
     def _make_plant(self, make_plant):
-        """The backend; a servo bring-up that fails is retried (``configure_attempts``) from a
-        freshly opened port: a reply that came late on a busy bus is then gone."""
+        """The backend.
+
+        A servo bring-up that fails is retried (``configure_attempts``) from a freshly opened port:
+        a reply that came late on a busy bus is then gone.
+        """
         from rotation_control.errors import ServoError
         attempts = self.p('configure_attempts') if self.p('backend') == 'dynamixel' else 1
         for attempt in range(1, attempts + 1):

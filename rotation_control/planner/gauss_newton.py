@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The paper's solver for Eq. 10 (Appendix B): penalty method, Gauss-Newton, forward differences.
 
 The constrained problem becomes a series of unconstrained least-squares problems
@@ -56,6 +58,7 @@ def solve_gauss_newton(problem, x0=None, penalties=PENALTIES, max_inner=40, tole
         tolerance: relative cost decrease below which an inner solve stops.
         damping: Tikhonov term of each step, relative to the column norms of J (keeps the
             normal equations regular where a variable has no effect).
+
     Returns:
         TrajectorySolution; ``converged`` is True if the last inner solve met `tolerance`.
     """

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The fast solver for Eq. 10: exact derivatives with casadi, interior point with IPOPT.
 
 The same model code as the Gauss-Newton solver (:mod:`~rotation_control.planner.array_math`) is
@@ -23,7 +25,7 @@ from rotation_control.planner.trajectory_problem import combine_stages
 IPOPT_OPTIONS = {'expand': True, 'ipopt.print_level': 0, 'print_time': False, 'ipopt.sb': 'yes',
                  'ipopt.tol': 1e-9, 'ipopt.max_iter': 500, 'ipopt.mu_strategy': 'adaptive',
                  'ipopt.mumps_scaling': 0, 'ipopt.mumps_pivot_order': 6}
-_CACHE = {}
+_CACHE: dict = {}
 
 
 def _structure_key(problem):
@@ -34,8 +36,10 @@ def _structure_key(problem):
 
 
 def _knot_rate(problem, backend):
-    """Eq. 9 at one time point as an SX Function (y, samples, contacts) -> y_dot, mapped over the
-    m steps and over the m + 1 knots."""
+    """Eq. 9 at one time point as an SX Function (y, samples, contacts) -> y_dot.
+
+    Mapped over the m steps and over the m + 1 knots.
+    """
     ca = backend.ca
     n = problem.n_contacts
     y, samples = ca.SX.sym('y', STATE_SIZE, 1), ca.SX.sym('samples', 3 * n + 6, 1)

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The segment trajectory optimization of Eq. 10, built apart from any solver.
 
 Decision vector x = (y_0 .. y_m, Uf, Ue, Uv): the states at the m + 1 knots t_j = j h (h = T/m),
@@ -66,7 +68,7 @@ class TrajectoryProblem:
     radii_rate_weight: float = 1.0
     rotation_rate_weight: float = 0.1
     support: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    com_distance: tuple = None
+    com_distance: tuple | None = None
     integrator: str = 'hermite_simpson'
     gravity: np.ndarray = field(default_factory=lambda: GRAVITY.copy())
 

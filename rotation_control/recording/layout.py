@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The Foxglove layout of ``config/foxglove/rotation_control.json``.
 
 The file is what Foxglove's **Layouts → Import from file** reads: the app's layout data

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The hook that records an in-process run (`rotation-control run --mcap/--view`).
 
 After each tick the :class:`rotation_control.runner.Runner` has appended to its run log, the
@@ -30,6 +32,7 @@ class RunRecording:
         self.started = False
 
     def __call__(self, runner, state):
+        """Write the runner's last tick as messages."""
         values = {key: series[-1] for key, series in runner.recorder.series.items()}
         t_ns = int(round(float(values['t']) * 1e9))
         messages = [] if self.started else self.topics.start(t_ns, runner.meta.get('behavior'))
@@ -47,4 +50,3 @@ class RunRecording:
         """Flush and close every sink (an MCAP file is then complete)."""
         for sink in self.sinks:
             sink.close()
-

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Transfers on a Dynamixel bus through dynamixel-sdk, with failures raised as our exceptions.
 
 The SDK reports failures as result codes (and lets pyserial exceptions through when the port
@@ -57,7 +59,8 @@ class Port(sdk.PortHandler):
 
         The SDK polls this in a loop until its timeout; waiting in select() instead of spinning
         returns as soon as bytes arrive and leaves the CPU to others (the emulator, the
-        controller) meanwhile."""
+        controller) meanwhile.
+        """
         select.select([self.ser.fileno()], [], [], POLL_WAIT)
         return self.ser.read(length)
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The X-series (XM430/XM540, Protocol 2.0) control table as data, and the servo models.
 
 Addresses, sizes, access and units are the ROBOTIS e-Manual's control tables of XM430-W350 and
@@ -13,9 +15,11 @@ from rotation_control.errors import ConfigError, unknown_choice
 
 @dataclass(frozen=True)
 class Item:
-    """One control-table entry: `address`, `size` in bytes, `access` 'R' or 'RW', `initial`
-    value, `signed`, `unit` (as the e-Manual gives it, or '') and `eeprom` (writable only with
-    torque off)."""
+    """One control-table entry.
+
+    `address`, `size` in bytes, `access` 'R' or 'RW', `initial` value, `signed`, `unit` (as the
+    e-Manual gives it, or '') and `eeprom` (writable only with torque off).
+    """
 
     name: str
     address: int

@@ -1,5 +1,9 @@
-"""The servo-bus driver: bring-up as a lifecycle, one read and one write per control tick, and
-fault handling that keeps running.
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""The servo-bus driver.
+
+Bring-up as a lifecycle, one read and one write per control tick, and fault handling that keeps
+running.
 
 Lifecycle (the ROS lifecycle node maps its transitions onto these): :meth:`configure` opens the
 port, pings every servo, checks model number and firmware, writes operating mode, current limit
@@ -43,8 +47,11 @@ _CURRENT, _VELOCITY, _POSITION = (within(READ_BLOCK, name) for name in (
 
 @dataclass(frozen=True)
 class JointReading:
-    """Joint state read in one tick: `q` [rad], `v` [rad/s], `tau` [N·m], shape (n,) each, in
-    configuration order; `t` [s] on the driver's clock."""
+    """Joint state read in one tick.
+
+    `q` [rad], `v` [rad/s], `tau` [N·m], shape (n,) each, in configuration order; `t` [s] on the
+    driver's clock.
+    """
 
     t: float
     q: np.ndarray
@@ -54,8 +61,11 @@ class JointReading:
 
 @dataclass(frozen=True)
 class TickResult:
-    """Outcome of one tick: the reading (None if the bus failed), whether the command was
-    written, and why not (`reason`: a CommandError reason, 'safe_state', 'bus' or 'no_command')."""
+    """Outcome of one tick.
+
+    The reading (None if the bus failed), whether the command was written, and why not (`reason`: a
+    CommandError reason, 'safe_state', 'bus' or 'no_command').
+    """
 
     reading: JointReading
     written: bool
@@ -145,8 +155,11 @@ class ServoDriver(BringUp, DriverStatus):
 
     # ----- per tick --------------------------------------------------------------------------
     def tick(self, command=None):
-        """One control period: read the joints, check hardware errors now and then, write
-        `command` (a Command, or None to only read). Never raises on bus faults."""
+        """One control period.
+
+        Read the joints, check hardware errors now and then, write `command` (a Command, or None to
+        only read). Never raises on bus faults.
+        """
         self._require(State.ACTIVE, State.SAFE, action='tick')
         self._ticks += 1
         self.counters['ticks'] += 1
@@ -248,8 +261,11 @@ class ServoDriver(BringUp, DriverStatus):
         return TickResult(self.reading, True)
 
     def _write_gains(self, kp, kd):
-        """Position D, I (0) and P Gain of the current-based position joints, when they differ
-        from those last written (RAM items: written with torque on, lost at a reboot)."""
+        """Position D, I (0) and P Gain of the current-based position joints.
+
+        When they differ from those last written (RAM items: written with torque on, lost at a
+        reboot).
+        """
         written = self._gains_written
         if (written is not None and np.array_equal(written[0], kp)
                 and np.array_equal(written[1], kd)):
@@ -329,8 +345,11 @@ class ServoDriver(BringUp, DriverStatus):
         return True
 
     def _recover(self):
-        """In the safe state with a working bus: re-apply it, reboot faulted servos, and after
-        `fault_ticks` good ticks bring the servos back up from their present positions."""
+        """In the safe state with a working bus.
+
+        Re-apply it, reboot faulted servos, and after `fault_ticks` good ticks bring the servos
+        back up from their present positions.
+        """
         if self._safe_pending:
             self._apply_safe_state()
             return

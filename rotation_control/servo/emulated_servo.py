@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """One emulated X-series servo: its control table memory and the rules for reading and writing it.
 
 The rules are the e-Manual's: read-only items refuse writes (Access Error), EEPROM items refuse
@@ -61,7 +63,8 @@ class EmulatedServo:
     def raise_hardware_error(self, bits, persistent=False):
         """Set Hardware Error Status bits; a bit in Shutdown(63) turns torque off.
 
-        A `persistent` error comes back after a reboot (the fault is still there)."""
+        A `persistent` error comes back after a reboot (the fault is still there).
+        """
         bits = HardwareError(bits)
         self.set('hardware_error_status', self.hardware_error | bits)
         if persistent:

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Bytes on the wire and time per control tick of a Dynamixel bus, from the packet formats.
 
 A byte takes 10 bit times (start, 8 data, stop). Packet sizes (header 4, ID 1, length 2,
@@ -47,8 +49,11 @@ class TickBytes:
 
 
 def tick_bytes(n, fast=True, position_mode=False):
-    """Bytes of one tick for `n` servos: one read of present current..position and one write
-    (Goal Current, or Goal Current..Goal Position in current-based position mode)."""
+    """Bytes of one tick for `n` servos.
+
+    One read of present current..position and one write (Goal Current, or Goal Current..Goal
+    Position in current-based position mode).
+    """
     length = READ_BLOCK[1]
     write = (POSITION_WRITE_BLOCK if position_mode else CURRENT_WRITE_BLOCK)[1]
     if fast:

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """MuJoCo backend: the reference simulator, stepped at the control rate with a zero-order hold.
 
 State conversion to pinocchio conventions (tested against pinocchio in test_mujoco_backend.py):
@@ -145,8 +147,10 @@ class MujocoBackend(SimBackend):
         return SimState(t=float(self.data.time), q=q, v=self.v_from_qvel(q, self.data.qvel))
 
     def applied_torque(self):
-        """Joint torques [N m] the actuators gave in the last step (through the envelope), mean
-        over its physics substeps, shape (na,)."""
+        """Joint torques [N m] the actuators gave in the last step (through the envelope).
+
+        Mean over its physics substeps, shape (na,).
+        """
         return self._applied.copy()
 
     def contact_forces(self):

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The perturbation spec: what `run --perturb`, `sweep --perturb` and the graph's `perturb:=` take.
 
 A spec is a YAML mapping (a file, or inline YAML text); every key is optional (docs/perturbations.md):
@@ -129,8 +131,10 @@ class PerturbationSpec:
         return PerturbationSpec(data, self.source)
 
     def for_trial(self, trial, base_seed=0):
-        """The spec of sweep trial `trial`: each random entry's seed (`base_seed` where none is
-        given) plus `trial`."""
+        """The spec of sweep trial `trial`.
+
+        Each random entry's seed (`base_seed` where none is given) plus `trial`.
+        """
         spec = self.with_default_seeds(base_seed)
         data = spec.data
         for name in spec.random_entries():
@@ -175,8 +179,11 @@ class PerturbationSpec:
 
 
 def check_argument(value, values):
-    """Launch-argument check of ``perturb:=`` (config/graphs/sim_roll.yaml): the spec parses and
-    names only joints and links of the graph's ``robot``; raises PerturbationError."""
+    """Launch-argument check of ``perturb:=`` (config/graphs/sim_roll.yaml).
+
+    The spec parses and names only joints and links of the graph's ``robot``; raises
+    PerturbationError.
+    """
     from rotation_control.model import RobotModel
     PerturbationSpec.parse(value).check(RobotModel.load(values.get('robot', 'humanoid.yaml')))
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """QP objectives of Section V: the contract every objective keeps, and how the controller makes them.
 
 An objective is a :class:`Objective`: per tick it returns :class:`Term` s, each one
@@ -14,12 +16,14 @@ import pkgutil
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 
 @dataclass(frozen=True)
 class Term:
-    """1/2 ||A x[cols] - b||^2_diag(w): A shape (r, len(cols)), b shape (r,), w shape (r,) or a
-    float (the same weight on every row).
+    """1/2 ||A x[cols] - b||^2_diag(w).
+
+    A shape (r, len(cols)), b shape (r,), w shape (r,) or a float (the same weight on every row).
 
     ``cols`` is a slice or an index array of the decision vector.
 
@@ -27,12 +31,12 @@ class Term:
     """
 
     name: str
-    A: np.ndarray
+    A: np.ndarray | None
     b: np.ndarray
-    w: np.ndarray
-    cols: np.ndarray = None
+    w: np.ndarray | float
+    cols: slice | np.ndarray | None = None
 
-    def dense(self, n):
+    def dense(self, n: int) -> np.ndarray:
         """A as a full (r, n) matrix over the whole decision vector."""
         A = np.eye(self.b.size) if self.A is None else self.A
         out = np.zeros((A.shape[0], n))
@@ -40,9 +44,10 @@ class Term:
         return out
 
 
-def term(name, A, b, weight, cols=None):
+def term(name: str, A: np.ndarray | None, b: ArrayLike, weight: float | ArrayLike,
+         cols: slice | np.ndarray | None = None) -> Term:
     """A :class:`Term` on columns `cols` of x, with a scalar or per-row weight."""
-    w = float(weight) if np.isscalar(weight) else np.array(weight, float)
+    w = float(weight) if np.isscalar(weight) else np.array(weight, float)  # type: ignore[arg-type]
     return Term(name, A, np.asarray(b, dtype=float), w, cols)
 
 

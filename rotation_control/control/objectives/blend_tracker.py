@@ -1,15 +1,24 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Automatic blend tracking, Section V-C, Eq. 7.
 
 E_B = 1/2 ||gamma tau_a + (1 - gamma) tau_b - tau||^2, with tau_a, tau_b from Eq. 6 for reference
 poses r_a, r_b (target velocities zero) and 0 <= gamma <= 1 a decision variable: the QP picks the
 blend. Rows: (tau_a - tau_b) gamma - tau = -tau_b. Gains per joint as in the pose tracker.
 """
+from __future__ import annotations
+
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control.control.objectives import Objective, term
 from rotation_control.control.objectives.pose_tracker import JointGains, pose_torque
+
+if TYPE_CHECKING:
+    from rotation_control.control.wbc_problem import ControlContext
 
 
 class BlendObjective(Objective):
@@ -23,7 +32,7 @@ class BlendObjective(Objective):
         self.kp, self.kd, self.weight = kp, kd, weight
         self.gains = JointGains(kp, kd)
 
-    def target(self, ctx):
+    def target(self, ctx: ControlContext) -> tuple[np.ndarray, np.ndarray] | None:
         """(tau_a - tau_b, tau_b) of Eq. 7 (None when the behavior sets no blend)."""
         if ctx.targets.blend is None:
             return None

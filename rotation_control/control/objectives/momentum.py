@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Momentum tracking objectives, Section V-A, Eqs. 3 and 4.
 
 E_L = 1/2 ||L_dot_d - L_dot||^2 with L_dot_d = m (Ks_L (c_hat - c) + Kd_L (c_hat_dot - c_dot))  (Eq. 3)
@@ -6,10 +8,14 @@ The momentum rate is affine in the accelerations: (L_dot, H_dot) = Ag a + Ag_dot
 Gains are per world axis (x, y, z); a zero gain drops that axis's spring or damper (e.g. the
 roll axis of a forward roll has no excursion spring: it is driven by its angular velocity alone).
 """
-import numpy as np
+from __future__ import annotations
 
 from rotation_control.control.objectives import Objective, term
 from rotation_control.indices import excursion_distance
+
+if TYPE_CHECKING:
+    from rotation_control.control.targets import Targets
+    from rotation_control.control.wbc_problem import ControlContext
 
 
 class _MomentumObjective(Objective):
@@ -19,6 +25,9 @@ class _MomentumObjective(Objective):
     `rows` (slice of (L; H)) and implement `active(targets)` and `desired_rate(ctx)`.
     """
 
+    name: str
+    active: Callable[[Targets], bool]
+    desired_rate: Callable[[ControlContext], np.ndarray]
     rows = slice(0, 3)
     uses_points = False
     kernel_slot = 'momentum'
@@ -26,9 +35,11 @@ class _MomentumObjective(Objective):
     def __init__(self, kp, kd, weight):
         self.kp, self.kd, self.weight = np.asarray(kp, float), np.asarray(kd, float), weight
 
-    def target(self, ctx):
-        """b of the term's rows Ag[rows] a = b: the desired rate minus Ag_dot v (None when the
-        behavior sets no target for this half)."""
+    def target(self, ctx: ControlContext) -> np.ndarray | None:
+        """b of the term's rows Ag[rows] a = b.
+
+        The desired rate minus Ag_dot v (None when the behavior sets no target for this half).
+        """
         if not self.active(ctx.targets):
             return None
         return self.desired_rate(ctx) - ctx.Ag_bias[self.rows]
@@ -48,10 +59,11 @@ class LinearMomentumObjective(_MomentumObjective):
     rows = slice(0, 3)
 
     @staticmethod
-    def active(targets):
+    def active(targets: Targets) -> bool:
+        """Whether `targets` set anything this half of the momentum tracks."""
         return targets.com is not None or targets.com_velocity is not None
 
-    def desired_rate(self, ctx):
+    def desired_rate(self, ctx: ControlContext) -> np.ndarray:
         """L_dot_d [N] of Eq. 3."""
         t, s = ctx.targets, ctx.centroidal
         rate = np.zeros(3)
@@ -69,10 +81,11 @@ class AngularMomentumObjective(_MomentumObjective):
     rows = slice(3, 6)
 
     @staticmethod
-    def active(targets):
+    def active(targets: Targets) -> bool:
+        """Whether `targets` set anything this half of the momentum tracks."""
         return targets.excursion is not None or targets.angular_velocity is not None
 
-    def desired_rate(self, ctx):
+    def desired_rate(self, ctx: ControlContext) -> np.ndarray:
         """H_dot_d [N m] of Eq. 4."""
         t, s = ctx.targets, ctx.centroidal
         rate = np.zeros(3)

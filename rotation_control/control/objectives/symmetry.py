@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Left/right symmetry of mirrored joint pairs: not in the paper.
 
 The paper's objectives (Eqs. 3-7) contain nothing that keeps the two sides of the body alike: a
@@ -26,6 +28,10 @@ unperturbed MuJoCo roll d grows from 1e-15 to 4e-6 rad over 6 s alike with and w
 It has no target from the behavior: ``weight: 0`` (config/wbc.yaml's default) leaves it out of the
 controller altogether.
 """
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 
 from rotation_control._jit import njit
@@ -43,18 +49,24 @@ def mirror_pairs(robot):
     return structural_pairs(robot)
 
 
-def pair_differences(q, v, pairs):
-    """(d, d_dot) of each pair: theta_l - s theta_r and its rate, from the full q and v (the
-    plain-numpy statement of what the compiled rows below compute; the tests check one with the
-    other)."""
+def pair_differences(q: np.ndarray, v: np.ndarray, pairs: tuple[np.ndarray, np.ndarray, np.ndarray]
+                     ) -> tuple[np.ndarray, np.ndarray]:
+    """(d, d_dot) of each pair.
+
+    Theta_l - s theta_r and its rate, from the full q and v (the plain-numpy statement of what the
+    compiled rows below compute; the tests check one with the other).
+    """
     il, ir, s = pairs
     return q[7 + il] - s * q[7 + ir], v[6 + il] - s * v[6 + ir]
 
 
 @njit
 def _rows(q, v, joint_inertia, il, ir, s, kp, kd, nv):
-    """The rows of :meth:`SymmetryObjective.rows`, pair by pair (compiled: a control tick
-    builds them, and a dozen numpy calls cost more than the QP assembly they feed)."""
+    """The rows of :meth:`SymmetryObjective.rows`.
+
+    Pair by pair (compiled: a control tick builds them, and a dozen numpy calls cost more than the
+    QP assembly they feed).
+    """
     A = np.zeros((il.size, nv))
     b = np.empty(il.size)
     for k in range(il.size):
@@ -77,15 +89,16 @@ class SymmetryObjective(Objective):
 
     def __init__(self, kp, kd, weight):
         self.kp, self.kd, self.weight = float(kp), float(kd), weight
-        self._robot, self._pairs = None, None
+        self._robot: RobotModel | None = None
+        self._pairs: Any = None   # mirror_pairs(self._robot)
 
-    def pairs(self, robot):
+    def pairs(self, robot: RobotModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """:func:`mirror_pairs` of `robot`, resolved once."""
         if robot is not self._robot:
             self._robot, self._pairs = robot, mirror_pairs(robot)
         return self._pairs
 
-    def rows(self, ctx):
+    def rows(self, ctx: ControlContext) -> tuple[np.ndarray, np.ndarray]:
         """(A over a, b) of the rows A a = b: I_p (a_l - s a_r) = I_p (-kp d - kd d_dot)."""
         il, ir, s = self.pairs(ctx.robot)
         return _rows(ctx.q, ctx.v, ctx.joint_inertia, il, ir, s, self.kp, self.kd, ctx.robot.nv)

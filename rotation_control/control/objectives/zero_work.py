@@ -1,14 +1,22 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Zero-work contact condition as a heavily weighted objective (Section V), and the small
 regularization weights that keep the QP strictly convex.
 
 The post-half-step velocity of each contact point, v_{t+h} = J (v + h a) (after velocity
 integration, before position integration), is driven to zero with weight Wv = 1000.
 """
+from __future__ import annotations
+
 from functools import lru_cache
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rotation_control.control.objectives import Objective, Term, term
+
+if TYPE_CHECKING:
+    from rotation_control.control.wbc_problem import ControlContext
 
 
 def zero_work_weight(robot, section):
@@ -53,7 +61,7 @@ class RegularizationObjective(Objective):
 
     def __init__(self, weight_a, weight_tau, weight_gamma):
         self.weights = (weight_a, weight_tau, weight_gamma)
-        self._w = {}
+        self._w: dict[int, np.ndarray] = {}
 
     @property
     def weight(self):

@@ -1,8 +1,9 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Helpers of the graph and node tests: a DDS domain per test, processes, a probe node.
 
 Every process a test starts runs with ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and a ROS_DOMAIN_ID
 of its own; Fast DDS shared-memory files left by processes that were killed are removed after.
-(No tests here; pytest collects the module and finds none.)
 """
 import itertools
 import os
@@ -156,8 +157,11 @@ class Probe:
         self.pubs[key].publish(msg)
 
     def close(self):
-        """Stop spinning, then shut the context down. In that order: shutting the context down
-        while the thread waits in the executor once hung rclpy's logging teardown for good."""
+        """Stop spinning, then shut the context down.
+
+        In that order: shutting the context down while the thread waits in the executor once hung
+        rclpy's logging teardown for good.
+        """
         self._stop.set()
         self.thread.join(timeout=2)
         self.executor.shutdown(timeout_sec=1.0)
@@ -166,8 +170,10 @@ class Probe:
 
 
 def _deep(qos):
-    """`qos` with a reader history deep enough that a probe slower than the graph (its
-    Python thread falls behind a fast lockstep graph) still records every message."""
+    """`qos` with a reader history deep enough for a probe slower than the graph.
+
+    A probe whose Python thread falls behind a fast lockstep graph still records every message.
+    """
     from rclpy.qos import DurabilityPolicy, QoSProfile
     if qos.durability == DurabilityPolicy.TRANSIENT_LOCAL:
         return qos

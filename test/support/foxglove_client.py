@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A minimal Foxglove WebSocket client for the live-view tests (no tests here).
 
 Speaks the protocol as Foxglove does (ws-protocol: JSON ``serverInfo`` and ``advertise``, a
@@ -34,8 +36,10 @@ def connect(port, timeout):
 
 
 def receive_topic(port, topic, timeout, want=1):
-    """(advertised channels {topic: channel}, [(log time ns, decoded message)]) of `want`
-    messages of `topic`, from the live view on `port`."""
+    """`want` messages of `topic` from the live view on `port`.
+
+    Returns (advertised channels {topic: channel}, [(log time ns, decoded message)]).
+    """
     from rosbags.typesys import Stores, get_typestore, get_types_from_msg
     deadline = time.monotonic() + timeout
     channels, messages, sub_id = {}, [], 7
