@@ -14,7 +14,7 @@ from sensor_msgs.msg import JointState
 
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes.command_checks import (CommandRejected, check_tick, parse_command,
-                                             parse_gains, safe_torque)
+                                                   parse_gains, safe_torque)
 from rotation_control.nodes.stamp_sync import StampSync
 
 NAMES = ('a', 'b', 'c')

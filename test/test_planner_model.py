@@ -88,7 +88,6 @@ def test_momentum_rates_are_newton_euler():
 
 def test_casadi_and_numpy_models_agree():
     """The same Eq. 9 code evaluated on casadi symbols gives the numpy numbers."""
-    ca = pytest.importorskip('casadi')
     from rotation_control.planner.array_math import CasadiBackend
     rng = np.random.default_rng(2)
     y, f, r, e_dot, v_dot = _random_inputs(rng, 4)

@@ -46,8 +46,10 @@ def write_binary_stl(path, triangles):
 URDF = """<?xml version="1.0"?>
 <robot name="acme">
   <link name="body">
-    <inertial><mass value="3.0"/><inertia ixx="0.013" ixy="0" ixz="0" iyy="0.025" iyz="0" izz="0.033"/></inertial>
-    <collision><geometry><mesh filename="package://acme_description/meshes/body.stl"/></geometry></collision>
+    <inertial><mass value="3.0"/>
+      <inertia ixx="0.013" ixy="0" ixz="0" iyy="0.025" iyz="0" izz="0.033"/></inertial>
+    <collision>
+      <geometry><mesh filename="package://acme_description/meshes/body.stl"/></geometry></collision>
   </link>
   <link name="shin">
     <inertial><origin xyz="0 0 -0.06"/><mass value="0.5"/>
@@ -56,13 +58,15 @@ URDF = """<?xml version="1.0"?>
       <geometry><cylinder radius="{r}" length="{l}"/></geometry></collision>
   </link>
   <link name="foot">
-    <inertial><mass value="0.3"/><inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0006" iyz="0" izz="0.0007"/></inertial>
+    <inertial><mass value="0.3"/>
+      <inertia ixx="0.0002" ixy="0" ixz="0" iyy="0.0006" iyz="0" izz="0.0007"/></inertial>
     <collision name="collision"><geometry><mesh filename="../meshes/foot.stl"/></geometry></collision>
   </link>
   <joint name="knee" type="revolute"><parent link="body"/><child link="shin"/>
     <origin xyz="0 0 -0.05"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="20" velocity="5"/></joint>
   <joint name="ankle" type="revolute"><parent link="shin"/><child link="foot"/>
-    <origin xyz="0 0 -0.135"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="20" velocity="5"/></joint>
+    <origin xyz="0 0 -0.135"/><axis xyz="0 1 0"/>
+    <limit lower="-1" upper="1" effort="20" velocity="5"/></joint>
 </robot>
 """.replace('{r}', str(CYLINDER[0])).replace('{l}', str(CYLINDER[1]))
 

@@ -76,7 +76,7 @@ class ProxQpSolver:
 
     def __init__(self, config=None, **given):
         s = _settings('proxqp', config, given, ('eps_abs', 'max_iter', 'warm_max_iter',
-                                                 'warm_rho'))
+                                                'warm_rho'))
         self.eps_abs, self.warm_rho = float(s['eps_abs']), float(s['warm_rho'])
         self.max_iter, self.warm_max_iter = int(s['max_iter']), int(s['warm_max_iter'])
         self._workspaces = {}

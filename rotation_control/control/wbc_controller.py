@@ -39,7 +39,6 @@ from rotation_control.indices import centroidal_state
 from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT
 
 
-
 def load_config(overrides=None, name='wbc.yaml', robot=None):
     """The controller config of config/wbc.yaml with, per key.
 

@@ -39,11 +39,12 @@ from rotation_control.errors import RotationControlError
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
 from rotation_control.nodes.command_checks import (CommandRejected, check_tick, parse_command,
-                                             parse_gains, safe_torque)
+                                                   parse_gains, safe_torque)
 from rotation_control.nodes.free_running_loop import FreeRunningLoop
 from rotation_control.nodes.hardware_parameters import PARAMETERS, check_parameter
 from rotation_control.nodes.hardware_reporting import HardwareReporting
 from rotation_control.nodes.runtime import Parameters
+
 
 class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
     """The robot behind /joint_states, /imu/data, /clock and /joint_commands."""
@@ -348,6 +349,7 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
                 c = self.plant.contact_forces()
                 return cv.contact_forces(ns, c.names, c.forces, frame)
             qos.publish_if_heard(self.contacts_pub, contacts)
+
 
 def _autostart(node):
     """Configure and activate unless ``autostart`` is false; 1 when a transition failed."""

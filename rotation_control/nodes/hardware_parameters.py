@@ -36,6 +36,7 @@ PARAMETERS = {  # name: (default, description with units)
     'start_timeout': (10.0, 'start_after: wall time to wait for them before starting anyway [s]'),
 }
 
+
 def check_parameter(name, value):
     """Problem with a parameter value, or ''."""
     if name == 'backend' and value not in BACKENDS:

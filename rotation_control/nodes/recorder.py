@@ -37,8 +37,9 @@ PARAMETERS = {
 }
 
 QUEUE_DEPTH = 20000   # messages per topic the recorder's subscriptions hold until taken
-DRAIN_QUIET, DRAIN_LIMIT = 0.3, 10.0   # s: at a stop, take queued messages until none came for
-                                       # DRAIN_QUIET, for at most DRAIN_LIMIT (wall time)
+# s: at a stop, take queued messages until none came for DRAIN_QUIET, for at most DRAIN_LIMIT
+# (wall time)
+DRAIN_QUIET, DRAIN_LIMIT = 0.3, 10.0
 
 # topic -> (type, QoS role); every topic the graphs publish that a user would look at.
 GRAPH_TOPICS = {

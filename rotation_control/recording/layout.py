@@ -43,7 +43,7 @@ def panels():
         follow_tf='base_link', follow_mode='follow-position',
         layers={'grid': fl.BaseRendererGridLayerSettings(visible=True),
                 'robot': fl.BaseRendererUrdfLayerSettings(visible=True, source_type='topic',
-                                                           topic='/robot_description')},
+                                                          topic='/robot_description')},
         topics={'/contact_markers': fl.BaseRendererRosMarkerTopicSettings(visible=True)}))
     excursion = fl.PlotPanel(config=fl.PlotConfig(paths=[
         series('/rotation_indices/excursion.vector.y', 'phi_y'),

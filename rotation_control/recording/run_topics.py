@@ -288,7 +288,7 @@ def target_messages(t_ns, frame_id, tracked):
             ``com_velocity_target`` [m/s], each shape (3,) (qp_behavior.tracked_targets).
     """
     return [(f'/rotation_targets/{key}', {'header': header(t_ns, frame_id),
-                                           'vector': vector(tracked[field])})
+                                          'vector': vector(tracked[field])})
             for key, field in TARGETS.items()]
 
 

@@ -108,7 +108,8 @@ class BringUp:
             hold = encode_positions(np.zeros(len(self.joints)), reading.q, ticks, self.joints)
             self.bus.sync_write(*POSITION_WRITE_BLOCK, hold)
         else:
-            self.bus.sync_write(*CURRENT_WRITE_BLOCK, encode_currents(np.zeros(len(self.joints)), self.joints))
+            self.bus.sync_write(*CURRENT_WRITE_BLOCK,
+                                encode_currents(np.zeros(len(self.joints)), self.joints))
         self.bus.sync_write(*block('torque_enable'), {i: b'\x01' for i in self.ids})
         enabled = self._retrying(lambda: self.bus.sync_read(
             self.ids, *block('torque_enable'), self.fast_read))

@@ -94,7 +94,6 @@ BY_ADDRESS = {item.address: item for item in ITEMS}
 TABLE_SIZE = 147          # bytes 0..146 are emulated; indirect addresses are not
 
 
-
 def block(first, last=None):
     """(address, length) of the items `first` .. `last` (`first` alone when `last` is None),
     for a (Sync) Read or Write of consecutive items by name."""

@@ -31,7 +31,8 @@ from rotation_control.servo import units
 from rotation_control.servo.bring_up import USB_SERIAL_SYSFS, BringUp
 from rotation_control.servo.bus_io import BusIO, TransferError
 from rotation_control.servo.command_encoding import (CommandError, check_command, encode_currents,
-                                             encode_gains, encode_positions, servo_goal_angles)
+                                                     encode_gains, encode_positions,
+                                                     servo_goal_angles)
 from rotation_control.servo.control_table import (CURRENT_WRITE_BLOCK, FAULT_NAMES,
                                                   GAINS_WRITE_BLOCK, POSITION_WRITE_BLOCK,
                                                   READ_BLOCK, HardwareError, OperatingMode, block,
@@ -385,7 +386,6 @@ class ServoDriver(BringUp, DriverStatus):
         except TransferError:
             pass
         self._good_ticks = 0
-
 
 
 def _as_position_joint(joint):

@@ -16,8 +16,8 @@ import numpy as np
 import pinocchio as pin
 
 from rotation_control.errors import SimulationError
-from rotation_control.sim.backend_interface import (DEFAULT_CONTROL_DT, ContactForces, SimBackend, SimState,
-                                          actuator_torque)
+from rotation_control.sim.backend_interface import (DEFAULT_CONTROL_DT, ContactForces,
+                                                    SimBackend, SimState, actuator_torque)
 from rotation_control.sim.mujoco_scene import FREE_JOINT, build_spec, compile_spec
 
 WATCHED_WARNINGS = ('mjWARN_BADQACC', 'mjWARN_BADQPOS', 'mjWARN_BADQVEL', 'mjWARN_BADCTRL',

@@ -12,7 +12,6 @@ from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numpy.typing import ArrayLike
 
 from rotation_control.control.objectives import Objective, term
 from rotation_control.control.objectives.pose_tracker import JointGains, pose_torque

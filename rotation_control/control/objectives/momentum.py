@@ -10,6 +10,11 @@ roll axis of a forward roll has no excursion spring: it is driven by its angular
 """
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+import numpy as np
+
 from rotation_control.control.objectives import Objective, term
 from rotation_control.indices import excursion_distance
 

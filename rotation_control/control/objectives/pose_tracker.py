@@ -12,6 +12,11 @@ joints not named (e.g. stiffer arms that must act as struts while the legs stay 
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
 from rotation_control.control.objectives import Objective, term
 from rotation_control.errors import ConfigError
 

@@ -9,7 +9,8 @@ contacts (one foot held by the zero-work condition, the other left to the physic
 one-sided control tips the body out of the sagittal plane, so a difference of 1e-5 rad between the
 hips grows to a fall within two cycles (README, forward roll). This objective acts on the joints'
 part of that mode: for every mirrored pair of joints (found from the model's structure, not
-from names: model/mirror_joints.py) it drives the pair's difference d = theta_l - s theta_r to zero with a spring-damper on the accelerations,
+from names: model/mirror_joints.py) it drives the pair's difference d = theta_l - s theta_r
+to zero with a spring-damper on the accelerations,
 
     E_S = 1/2 sum_pairs w ||I_p ((a_l - s a_r) - (-kp d - kd d_dot))||^2,
 
@@ -37,6 +38,10 @@ import numpy as np
 from rotation_control._jit import njit
 from rotation_control.control.objectives import Objective, term
 from rotation_control.model.mirror_joints import structural_pairs
+
+if TYPE_CHECKING:
+    from rotation_control.control.wbc_problem import ControlContext
+    from rotation_control.model import RobotModel
 
 MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) plane
 

@@ -9,14 +9,9 @@ integration, before position integration), is driven to zero with weight Wv = 10
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import TYPE_CHECKING
-
 import numpy as np
 
 from rotation_control.control.objectives import Objective, Term, term
-
-if TYPE_CHECKING:
-    from rotation_control.control.wbc_problem import ControlContext
 
 
 def zero_work_weight(robot, section):

@@ -30,8 +30,8 @@ import pinocchio as pin
 
 from rotation_control.errors import SimulationError
 from rotation_control.model.robot_model import BASE_DOFS
-from rotation_control.sim.backend_interface import (DEFAULT_CONTROL_DT, ContactForces, SimBackend, SimState,
-                                          actuator_torque)
+from rotation_control.sim.backend_interface import (DEFAULT_CONTROL_DT, ContactForces,
+                                                    SimBackend, SimState, actuator_torque)
 from rotation_control.sim.lcp import kernel
 from rotation_control.sim.lcp.contacts import (RobotBoxes, RobotPoints, TerrainArrays,
                                                detect_edges)
