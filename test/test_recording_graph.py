@@ -14,10 +14,10 @@ import sys
 
 import numpy as np
 
-from recording_client import free_port, receive_topic
-from recording_support import (PER_TICK_TOPICS, check_decisions, check_foxglove_layout,
+from support.foxglove_client import free_port, receive_topic
+from support.recording import (PER_TICK_TOPICS, check_decisions, check_foxglove_layout,
                                check_issue_topics, check_layout, read_all, stamp_ns, status_values)
-from test_graph_support import Processes, log_text, next_domain, wait_for
+from support.graph import Processes, log_text, next_domain, wait_for
 
 STARTUP = 120   # s: the graph's processes importing pinocchio and MuJoCo on a busy machine
 TICK_NS = 16_666_667

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import yaml
 
-from recording_support import (PER_TICK_TOPICS, check_against_log, check_decisions,
+from support.recording import (PER_TICK_TOPICS, check_against_log, check_decisions,
                                check_foxglove_layout, check_issue_topics, check_layout, read_all,
                                stamp_ns, status_values)
 from rotation_control.runlog import load_run

@@ -18,7 +18,7 @@ from rotation_control.control.objectives.symmetry import mirror_pairs
 from rotation_control.control.wbc_controller import WholeBodyController
 from rotation_control.model import RobotModel
 from rotation_control.resources import share_dir
-from test_graph_support import next_domain, ros_env
+from support.graph import next_domain, ros_env
 
 ROBOTS = ('humanoid', 'hc1', 'talos')
 

@@ -17,7 +17,7 @@ from rotation_control.errors import ModelError
 from rotation_control.model import RobotModel
 from rotation_control.model.contact_geometry import support_points
 from rotation_control.sim import make_backend
-from test_graph_support import next_domain, ros_env
+from support.graph import next_domain, ros_env
 
 BODY = (0.30, 0.20, 0.10)    # full extents of the body mesh [m]
 FOOT = (0.16, 0.08, 0.03)    # of the foot mesh (relative path)
