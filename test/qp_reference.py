@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """An independent builder of the controller's torque-free QP, for the tests' cross-checks only.
 
 It builds the QP over y = (gamma, a, lambda) from the objectives' terms without forming the full

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The kinematic excursion of keyframed motions (control/motion_phases.py)."""
 import numpy as np
 import pinocchio as pin

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Scale-free settings: one config/wbc.yaml and config/behaviors.yaml for every robot.
 
 Margins and thresholds are fractions of the robot's height and weight (RC-1 keeps its 5 mm, 1 N,

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """TALOS from the example-robot-data wheel stands under the whole-body QP at 60 Hz in MuJoCo and in
 the LCP simulator: its URDF unedited (package:// meshes, every collision a mesh or a cylinder),
 config/robots/talos.yaml written for it, config/wbc.yaml and config/behaviors.yaml as for RC-1.

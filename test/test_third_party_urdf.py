@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """A third-party URDF works unedited: mesh URIs resolved, every collision shape collides.
 
 The robot here is written the way third-party description packages are: meshes named by

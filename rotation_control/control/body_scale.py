@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Size- and weight-dependent settings as fractions of the robot's body (scale-free configs).
 
 A global config (config/wbc.yaml, config/behaviors.yaml) serves a 4 kg and a 90 kg robot, so a

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The whole-body excursion of a keyframed motion, from the model (Section IV, Eq. 1; Section VIII-A).
 
 A phase-locked or clock-driven roll needs each keyframe's excursion about the roll axis, φ_r.

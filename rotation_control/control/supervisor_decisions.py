@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The ground contact supervisor's decisions of one tick, with their reasons (Section VI).
 
 Section VI's supervisor offers the first-pass QP every touching candidate geometry except the

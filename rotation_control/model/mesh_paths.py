@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Mesh file names of a URDF resolved to absolute paths, so a third-party URDF loads unedited.
 
 A URDF names its meshes as ``package://PKG/rest`` (ROS), ``file:///abs/path``, an absolute path,

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Left/right joint pairs from the model's structure: mirror-symmetric kinematic subtrees.
 
 In the neutral configuration (every joint at 0, base at the origin, upright) a joint j on the

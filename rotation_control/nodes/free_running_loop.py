@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The free-running control loop of the `hardware_interface` node (hardware, or ``lockstep:
 false``): a fixed-rate loop with deadline accounting that applies the newest valid command, or
 the safe command, each tick; on the servo bus it arms first (see the node's module doc).

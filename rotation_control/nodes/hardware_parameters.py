@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The parameters of the `hardware_interface` node: defaults, units and their checks."""
 from rotation_control.errors import RotationControlError
 

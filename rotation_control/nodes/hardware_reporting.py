@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """What the `hardware_interface` node reports: counters and timing figures, its /diagnostics
 status, and the tick statistics file written at shutdown.
 

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The servo driver's status for ``/diagnostics``: counters, the recent faults' window and the
 level (ok, warn, error) of :class:`~rotation_control.servo.driver.ServoDriver`.
 
