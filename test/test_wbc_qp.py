@@ -599,8 +599,11 @@ def test_solve_3x3_matches_numpy():
 
 
 def test_compiled_assembly_takes_other_objectives_rows_on_the_accelerations(robot, roll_qps):
-    """An objective beyond config/wbc.yaml's whose terms are rows on a alone stays on the
-    compiled path, and its QP equals the term-by-term one; one with terms elsewhere falls back."""
+    """A new objective with rows on the accelerations alone stays on the compiled path.
+
+    An objective beyond config/wbc.yaml's whose terms are rows on a alone stays on the
+    compiled path, and its QP equals the term-by-term one; one with terms elsewhere falls back.
+    """
     from qp_reference import build_torque_free_problem
     from rotation_control.control.objectives import Objective, term
     from rotation_control.control.torque_free_assembly import QpAssembler

@@ -229,8 +229,10 @@ class QpAssembler:
         return eliminate_torques(build_problem(ctx, self.objectives))
 
     def _targets(self, ctx):
-        """The contact-independent inputs of the kernel (shared by both passes of a tick), or
-        None when another objective's terms are not rows on the accelerations alone."""
+        """The contact-independent inputs of the kernel (shared by both passes of a tick).
+
+        Or None when another objective's terms are not rows on the accelerations alone.
+        """
         na = ctx.vars.na
         rows_b = np.zeros(6)
         active = []

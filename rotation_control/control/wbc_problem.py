@@ -50,11 +50,11 @@ class ControlContext:
     joint_inertia: np.ndarray  # diag of M over the actuated joints, (na,)
     centroidal: CentroidalState
     excursion_rotation: np.ndarray  # R_phi, (3, 3)
-    targets: object          # Targets
-    points: object           # ContactPoints offered to the QP
-    vars: QpVariables = None
-    joint_limit_margin: float = None   # rad kept clear of each position limit (config/wbc.yaml)
-    joint_limit_horizon: float = None  # s over which the new joint rate may approach a limit (dt)
+    targets: Targets
+    points: ContactPoints    # offered to the QP
+    vars: QpVariables = None  # type: ignore[assignment]  # set by the builder and with_points
+    joint_limit_margin: float | None = None   # rad kept clear of each position limit (config/wbc.yaml)
+    joint_limit_horizon: float | None = None  # s over which the new joint rate may approach a limit (dt)
     relax_joint_limits: bool = False   # drop the joint-limit bounds (the retry of an infeasible QP)
     fixed: Any = None        # the contact-independent QP part, shared by both passes (a FixedBlock,
     # or the compiled assembly's inputs: control/torque_free_assembly)

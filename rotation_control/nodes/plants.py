@@ -120,8 +120,11 @@ class ServoPlant:
             self.driver.deactivate()
 
     def tick(self, tau, position=None, velocity=None, gains=None):
-        """Read, then write torques and, for position loops, targets [rad, rad/s] with
-        `gains` (kp [N m/rad], kd [N m s/rad]), all in the robot's order; returns TickResult."""
+        """Read, then write torques and, for position loops.
+
+        Targets [rad, rad/s] with `gains` (kp [N m/rad], kd [N m s/rad]), all in the robot's order;
+        returns TickResult.
+        """
         from rotation_control.servo.command_encoding import Command
 
         def bus(values):

@@ -15,9 +15,12 @@ from rotation_control.control.objectives import Objective, Term, term
 
 
 def zero_work_weight(robot, section):
-    """W_v of the zero-work objective: ``weight`` as given, or ``normalised_weight`` x (m l)^2
-    with the robot's mass m [kg] and height l [m] (:attr:`RobotModel.height`), so one setting
-    weighs the contact velocities alike against the momentum and torque terms at any size."""
+    """W_v of the zero-work objective.
+
+    ``weight`` as given, or ``normalised_weight`` x (m l)^2 with the robot's mass m [kg] and height
+    l [m] (:attr:`RobotModel.height`), so one setting weighs the contact velocities alike against
+    the momentum and torque terms at any size.
+    """
     if 'weight' in section:
         return section['weight']
     return float(section['normalised_weight']) * (robot.mass * robot.height) ** 2
