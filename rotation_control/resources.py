@@ -58,15 +58,20 @@ def urdf_path(name):
 
 
 def _robot_config_candidates():
-    """YAML files that may be robot configs: config/*.yaml, then config/robots/*.yaml (the
-    example configs of third-party robots, e.g. talos)."""
+    """YAML files that may be robot configs: config/*.yaml, then config/robots/*.yaml.
+
+    config/robots/ holds the example configs of third-party robots, e.g. talos.
+    """
     config = share_dir() / 'config'
     return sorted(config.glob('*.yaml')) + sorted((config / 'robots').glob('*.yaml'))
 
 
 def robot_names():
-    """Names of the robot configs under config/ and config/robots/ (the YAML files with a
-    top-level ``urdf`` key): ``humanoid`` (RC-1), ``hc1`` (HC-1), ``talos``, ..."""
+    """Names of the robot configs under config/ and config/robots/.
+
+    They are the YAML files with a top-level ``urdf`` key: ``humanoid`` (RC-1), ``hc1`` (HC-1),
+    ``talos``, ...
+    """
     import yaml
     names = []
     for path in _robot_config_candidates():

@@ -53,8 +53,10 @@ def torque_split(fixed, na):
 
 
 def _bounds_template(nv, npoints):
-    """lb, ub over y with what does not change from tick to tick: 0 <= gamma <= 1 and
-    lambda_N >= 0 (the joint accelerations' bounds are written per tick)."""
+    """lb, ub over y with what does not change from tick to tick.
+
+    0 <= gamma <= 1 and lambda_N >= 0 (the joint accelerations' bounds are written per tick).
+    """
     n = 1 + nv + 3 * npoints
     lb, ub = np.full(n, -np.inf), np.full(n, np.inf)
     lb[0], ub[0] = 0.0, 1.0

@@ -136,8 +136,11 @@ def test_by_sim_settings_merge_over_the_section_for_that_simulator_only():
 
 
 def test_clock_selection_runs_at_the_target_and_stays_within_the_lead_of_the_body(robot):
-    """`selection: clock`: the reference phase advances by omega_hat h per tick while the body's
-    excursion is within `phase_lead` of it, and is held at the lead's edge otherwise."""
+    """`selection: clock`: the reference phase advances by omega_hat h per tick within the lead.
+
+    It advances while the body's excursion is within `phase_lead` of it, and is held at the lead's
+    edge otherwise.
+    """
     from types import SimpleNamespace
     import pinocchio as pin
     from rotation_control.behaviors.forward_roll import ForwardRollBehavior
@@ -164,8 +167,11 @@ def test_clock_selection_runs_at_the_target_and_stays_within_the_lead_of_the_bod
 
 
 def test_a_motion_with_cm_heights_gives_eq3_a_height_target(robot, tmp_path):
-    """Keyframes with `com_height` [m]: Eq. 3's c_hat_z is the reference's height at the blend
-    poses' reference time (linear between keyframes), x follows the body, y is held."""
+    """Keyframes with `com_height` [m]: Eq. 3's c_hat_z is the reference's height.
+
+    The height is the reference's at the blend poses' reference time (linear between keyframes),
+    x follows the body, y is held.
+    """
     import yaml
     from types import SimpleNamespace
     import pinocchio as pin

@@ -96,8 +96,10 @@ def test_config_naming_a_missing_link(tmp_path, humanoid_config):
 
 
 def test_config_naming_a_missing_contact(tmp_path, humanoid_config):
-    """`contacts` is optional (every collision is a candidate without it); naming something that
-    is neither a link with collisions nor a collision is the one-paragraph error."""
+    """`contacts` is optional; naming neither a link with collisions nor a collision is an error.
+
+    Every collision is a candidate without it; the error is the one-paragraph error.
+    """
     humanoid_config['contacts'] = ['l_foot', 'l_flipper']
     bad_input(cli('run', 'hold', '--robot', write(tmp_path, humanoid_config), '--duration', 0.1),
               'robot.yaml', "'l_flipper'", 'l_foot')

@@ -17,9 +17,12 @@ def test_a_rigid_turn_has_the_base_rotation_as_its_excursion(robot):
 
 
 def test_the_excursion_is_the_integral_of_the_momentum_over_inertia(robot):
-    """Cross-check against an independent integration: finite differences of the placed
-    configurations (pin.difference) through the centroidal momentum matrix (computeCentroidalMap),
-    trapezoid rule, on a segment where joints and base both move."""
+    """Cross-check against an independent integration of the centroidal momentum.
+
+    Finite differences of the placed configurations (pin.difference) through the centroidal
+    momentum matrix (computeCentroidalMap), trapezoid rule, on a segment where joints and base
+    both move.
+    """
     a = robot.joint_vector({'l_hip_pitch': -2.2, 'r_hip_pitch': -2.2, 'l_knee': 2.5, 'r_knee': 2.5,
                             'waist_pitch': 0.9, 'l_shoulder_pitch': -1.0, 'r_shoulder_pitch': -1.0})
     b = robot.joint_vector({'l_hip_pitch': -1.6, 'r_hip_pitch': -1.6, 'l_knee': 1.2, 'r_knee': 1.2,
@@ -69,9 +72,12 @@ def test_scaling_to_a_cycle_and_refusing_a_motion_that_turns_back(robot):
 
 
 def test_the_committed_low_roll_is_what_its_keys_give(robot):
-    """config/motions/low_roll.yaml is written from low_roll_keys.yaml: regenerating it from the
-    keys gives the same motion (to the file's 4 decimals), and it loads as a reference motion
-    whose phases increase over one cycle of 2π with the CM height of each frame."""
+    """config/motions/low_roll.yaml is written from low_roll_keys.yaml.
+
+    Regenerating it from the keys gives the same motion (to the file's 4 decimals), and it loads
+    as a reference motion whose phases increase over one cycle of 2π with the CM height of each
+    frame.
+    """
     import yaml
     from rotation_control.config_files import load_yaml
     from rotation_control.control.motion_phases import motion_from_keys

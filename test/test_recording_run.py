@@ -164,8 +164,11 @@ def test_sigkilled_run_reads_back_to_its_last_flushed_chunk(tmp_path):
 
 
 def test_forward_roll_recording_has_the_supervisor_decisions(roll):
-    """Per tick: kept = the log's active set, each geometry's decision agrees with its pass-1
-    force and torque against the thresholds, and the QP status names each pass's solver status."""
+    """Per tick: kept = the log's active set, and each decision agrees with its figures.
+
+    Each geometry's decision agrees with its pass-1 force and torque against the thresholds, and
+    the QP status names each pass's solver status.
+    """
     mcap, log = roll
     messages, _ = read_all(mcap)
     names = [str(x) for x in log['contact_names']]
@@ -206,9 +209,12 @@ def test_foxglove_layout_is_current_and_reads_recorded_topics(roll):
 
 
 def test_layout_check_refuses_what_foxglove_would_not_show(roll):
-    """The layout check fails on foxglove-sdk's embed format (an empty layout for Import from
-    file), a panel left out of the mosaic, a topic or field the recording lacks, a plot of a
-    non-number, and a header-stamped series of a message without a Header."""
+    """The layout check fails on each kind of layout Foxglove would not show.
+
+    They are foxglove-sdk's embed format (an empty layout for Import from file), a panel left out
+    of the mosaic, a topic or field the recording lacks, a plot of a non-number, and a
+    header-stamped series of a message without a Header.
+    """
     import copy
 
     import foxglove.layouts as fl

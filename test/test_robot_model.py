@@ -47,8 +47,10 @@ def test_config_naming_missing_things_is_a_clear_error(tiny_robot_files, key, va
 
 
 def test_without_contacts_every_collision_is_a_candidate(tiny_robot_files):
-    """A robot config without `contacts`: every <collision> of the URDF is a candidate; with it,
-    the unlisted ones still collide but are held out of control."""
+    """A robot config without `contacts`: every <collision> of the URDF is a candidate.
+
+    With it, the unlisted ones still collide but are held out of control.
+    """
     _, config = tiny_robot_files
     del config['contacts']
     robot = RobotModel.from_config(config, 'tiny.yaml')

@@ -65,8 +65,10 @@ def test_a_scaled_setting_of_the_wrong_form_is_a_clear_error(robots):
 
 
 def test_pairs_come_from_structure_not_names(robots, tmp_path):
-    """RC-1 with every joint renamed to an opaque name pairs the same joints with the same
-    signs; HC-1's pairs are its l_/r_ joints; TALOS's are its *_left_*/*_right_* joints."""
+    """RC-1 with every joint renamed to an opaque name pairs the same joints with the same signs.
+
+    HC-1's pairs are its l_/r_ joints; TALOS's are its *_left_*/*_right_* joints.
+    """
     rc1 = robots['humanoid']
     text = rc1.urdf_path.read_text()
     for k, name in enumerate(rc1.joint_names):
@@ -89,8 +91,10 @@ def test_pairs_come_from_structure_not_names(robots, tmp_path):
 
 
 def test_global_configs_name_no_joint_or_contact(robots):
-    """config/wbc.yaml and config/behaviors.yaml hold no joint, link or collision name of any
-    robot: per-robot settings live in the robot's config."""
+    """config/wbc.yaml and config/behaviors.yaml hold no joint, link or collision name of any robot.
+
+    Per-robot settings live in the robot's config.
+    """
     names = set()
     for robot in robots.values():
         names |= set(robot.joint_names) | {c.name for c in robot.contacts}
@@ -102,8 +106,10 @@ def test_global_configs_name_no_joint_or_contact(robots):
 
 
 def test_an_unknown_joint_in_a_robot_config_is_a_one_paragraph_error(tmp_path):
-    """A robot's blend gains keyed by a joint its URDF lacks: exit 2, one stderr line naming the
-    joint and listing the robot's joints, no traceback."""
+    """A robot's blend gains keyed by a joint its URDF lacks: exit 2 and a one-line error.
+
+    One stderr line naming the joint and listing the robot's joints, no traceback.
+    """
     config = yaml.safe_load((share_dir() / 'config' / 'humanoid.yaml').read_text())
     config['urdf'] = str(share_dir() / 'urdf' / 'humanoid.urdf')
     config['servos'] = str(share_dir() / 'config' / 'servos.yaml')

@@ -1,8 +1,10 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""TALOS from the example-robot-data wheel stands under the whole-body QP at 60 Hz in MuJoCo and in
-the LCP simulator: its URDF unedited (package:// meshes, every collision a mesh or a cylinder),
-config/robots/talos.yaml written for it, config/wbc.yaml and config/behaviors.yaml as for RC-1.
+"""TALOS from the example-robot-data wheel stands under the whole-body QP at 60 Hz in both simulators.
+
+It stands in MuJoCo and in the LCP simulator: its URDF unedited (package:// meshes, every
+collision a mesh or a cylinder), config/robots/talos.yaml written for it, config/wbc.yaml and
+config/behaviors.yaml as for RC-1.
 
 The thresholds are HC-1's stand test's, fractions of the robot's height and weight.
 """
@@ -22,9 +24,11 @@ def talos():
 
 
 def test_talos_loads_unedited(talos):
-    """The wheel's URDF as it is: 32 joints, about 90 kg; every collision is a candidate (mesh
-    hulls and cylinders); the standing pose puts the base where talos.srdf's half_sitting does
-    (1.019 m, from the mesh soles' support points)."""
+    """The wheel's URDF as it is: 32 joints, about 90 kg, every collision a candidate.
+
+    The candidates are mesh hulls and cylinders; the standing pose puts the base where
+    talos.srdf's half_sitting does (1.019 m, from the mesh soles' support points).
+    """
     assert talos.na == 32
     assert 80.0 < talos.mass < 100.0
     kinds = {c.kind for c in talos.contacts}
@@ -43,11 +47,13 @@ def base_tilt(q):
 @pytest.mark.slow
 @pytest.mark.parametrize('sim', ['mujoco', 'lcp'])
 def test_talos_stands_20_s_at_60_hz(talos, sim):
-    """20 s of QP standing at 60 Hz: no QP failure, only the feet touch and both stay in the
-    control, the CM within 3 % of its height and 2 % of the robot's height horizontally, still at
-    the end, the feet carrying the weight. The base leans back to a steady tilt (docs/
-    bring_your_own_humanoid.md: the pose tracker's offset at config/wbc.yaml's gains), bounded
-    here at 0.25 rad."""
+    """20 s of QP standing at 60 Hz without a QP failure, on the feet.
+
+    Only the feet touch and both stay in the control, the CM within 3 % of its height and 2 % of
+    the robot's height horizontally, still at the end, the feet carrying the weight. The base
+    leans back to a steady tilt (docs/bring_your_own_humanoid.md: the pose tracker's offset at
+    config/wbc.yaml's gains), bounded here at 0.25 rad.
+    """
     log = Runner(talos, make_backend(sim, talos, control_dt=1 / 60),
                  make_behavior('stand', talos, dt=1 / 60, sim=sim)).run(20.0)
     assert len(log['t']) == 1200
@@ -72,9 +78,11 @@ def test_talos_stands_20_s_at_60_hz(talos, sim):
 
 
 def test_talos_at_the_global_pose_damping_chatters_in_the_lcp(talos):
-    """Negative control for talos.yaml's torso-yaw pose damping: with config/wbc.yaml's kd = 20/s
-    on every joint, kd h diag(M) (M^-1)_ii = 2.5 > 2 on the torso yaw, and within 3 s of the LCP
-    stand that joint alternates between its effort limits."""
+    """Negative control for talos.yaml's torso-yaw pose damping.
+
+    With config/wbc.yaml's kd = 20/s on every joint, kd h diag(M) (M^-1)_ii = 2.5 > 2 on the torso
+    yaw, and within 3 s of the LCP stand that joint alternates between its effort limits.
+    """
     from rotation_control.control.wbc_controller import WholeBodyController, load_config
     behavior = make_behavior('stand', talos, dt=1 / 60, sim='lcp')
     section = dict(behavior.config.get('controller') or {})

@@ -96,9 +96,12 @@ def write_config(config, path):
 
 
 def test_meshes_and_relative_paths_resolve(acme, monkeypatch, tmp_path):
-    """package:// from package_dirs (relative to the config), a mesh path relative to the URDF,
-    a urdf path relative to the config: loads from any working directory; every collision is a
-    candidate contact, named by link and index when unnamed or named alike."""
+    """Relative mesh and URDF paths load from any working directory; every collision is a contact.
+
+    The paths are package:// from package_dirs (relative to the config), a mesh path relative to
+    the URDF and a urdf path relative to the config; every collision is a candidate contact, named
+    by link and index when unnamed or named alike.
+    """
     config, path = acme
     monkeypatch.chdir(tmp_path / 'vendor')    # neither the config's nor the URDF's folder
     robot = RobotModel.from_config(config, path)
@@ -121,8 +124,10 @@ def test_a_missing_package_names_where_it_looked(acme):
 
 
 def test_support_points_of_a_mesh_hull():
-    """A box's 8 corners are among the support points of its (dense) vertex cloud; every
-    support point is a vertex and none lies inside."""
+    """A box's 8 corners are among the support points of its (dense) vertex cloud.
+
+    Every support point is a vertex and none lies inside.
+    """
     rng = np.random.default_rng(0)
     corners = np.array([[x, y, z] for x in (-1, 1) for y in (-2, 2) for z in (-0.5, 0.5)])
     cloud = np.vstack([corners, rng.uniform([-1, -2, -0.5], [1, 2, 0.5], (500, 3))])
@@ -135,10 +140,13 @@ def test_support_points_of_a_mesh_hull():
 @pytest.mark.parametrize('sim', ['mujoco', 'lcp'])
 @pytest.mark.parametrize('listed', [None, ['foot']])
 def test_lying_down_it_rests_on_every_shape(acme, sim, listed):
-    """Laid on its side (base rolled 90 degrees) a little above the ground and dropped with zero
-    torques, it comes to rest on its body mesh and its shin cylinder in both simulators, at the
-    heights the geometry gives, also when the config lists only the foot as a contact (the
-    others collide all the same: no falling through the floor)."""
+    """Laid on its side and dropped with zero torques, it comes to rest on its body mesh and shin.
+
+    Laid on its side (base rolled 90 degrees) a little above the ground, it comes to rest on its
+    body mesh and its shin cylinder in both simulators, at the heights the geometry gives, also
+    when the config lists only the foot as a contact (the others collide all the same: no falling
+    through the floor).
+    """
     config, path = acme
     if listed is not None:
         config['contacts'] = listed
@@ -163,8 +171,11 @@ def test_lying_down_it_rests_on_every_shape(acme, sim, listed):
 
 
 def test_a_mesh_mujoco_cannot_read_is_a_one_paragraph_error(acme, tmp_path):
-    """An ASCII STL (assimp, pinocchio's loader, reads it; MuJoCo reads binary STL only): the
-    MuJoCo compile error becomes the CLI's one-paragraph error, exit 2, before any work."""
+    """An ASCII STL's MuJoCo compile error becomes the CLI's one-paragraph error, exit 2.
+
+    Assimp, pinocchio's loader, reads it; MuJoCo reads binary STL only. The error comes before
+    any work.
+    """
     config, path = acme
     stl = tmp_path / 'pkgs' / 'acme_description' / 'meshes' / 'body.stl'
     lines = ['solid body']

@@ -635,10 +635,12 @@ def test_compiled_assembly_takes_other_objectives_rows_on_the_accelerations(robo
 
 
 def test_a_new_objective_is_one_class_plus_a_config_section(robot, roll_qps):
-    """An Objective subclass with a name is made by the controller from its config section alone,
-    in the config's order, left out at weight 0, and (rows on the accelerations) assembled by the
-    compiled kernel to the term-by-term QP; the controller's default objectives are exactly the
-    sections of config/wbc.yaml that name one."""
+    """An Objective subclass with a name is made by the controller from its config section alone.
+
+    It comes in the config's order, is left out at weight 0, and (rows on the accelerations) is
+    assembled by the compiled kernel to the term-by-term QP; the controller's default objectives
+    are exactly the sections of config/wbc.yaml that name one.
+    """
     from qp_reference import build_torque_free_problem
     from rotation_control.control import objectives as registry
     from rotation_control.control.objectives import Objective, make_objectives, term

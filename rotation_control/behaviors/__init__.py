@@ -42,8 +42,11 @@ def make_behavior(name, robot, config='behaviors.yaml', dt=DEFAULT_CONTROL_DT, s
 
 
 def merge_controller(base, layer):
-    """Controller settings `layer` over `base`, section by section (a section's entries key by
-    key: a robot's blend gains replace the behavior's blend gains, nothing else)."""
+    """Controller settings `layer` over `base`, section by section.
+
+    A section's entries merge key by key: a robot's blend gains replace the behavior's blend gains,
+    nothing else.
+    """
     out = dict(base or {})
     for key, value in (layer or {}).items():
         out[key] = ({**out[key], **value} if isinstance(value, dict) and isinstance(out.get(key), dict)
@@ -52,9 +55,12 @@ def merge_controller(base, layer):
 
 
 def robot_behavior_section(section, robot, name):
-    """A behavior's config section with the robot config's ``behaviors: {name: {...}}`` entry
-    merged over it (its ``controller`` section by section): per-robot settings of a behavior,
-    such as gains keyed by the robot's joint names, live in the robot's config."""
+    """A behavior's config section with the robot config's entry for it merged over it.
+
+    The robot config's ``behaviors: {name: {...}}`` entry is merged over the behavior's section
+    (its ``controller`` section by section): per-robot settings of a behavior, such as gains keyed
+    by the robot's joint names, live in the robot's config.
+    """
     own = dict(getattr(robot, 'behavior_settings', {}).get(name) or {})
     if not own:
         return section

@@ -63,8 +63,11 @@ class ForwardRollBehavior(QpBehavior):
         self._all = [k for k, c in enumerate(robot.contacts) if not c.held_out]
 
     def initial_state(self):
-        """The motion's first pose, at rest on the ground, the base turned about the roll axis by
-        the motion's `initial_pitch` [rad] (0 if not given)."""
+        """The motion's first pose, at rest on the ground.
+
+        The base is turned about the roll axis by the motion's `initial_pitch` [rad] (0 if not
+        given).
+        """
         q = self.robot.configuration(self.motion.pose(self.motion.times[0]))
         axis = np.zeros(3)
         axis[ROLL_AXIS] = 1.0

@@ -51,6 +51,7 @@ def tracked_targets(targets, centroidal, phi, rotation):
         targets: the tick's :class:`rotation_control.control.targets.Targets`.
         centroidal: the tick's centroidal state (inertia [kg m^2], velocities).
         phi: the excursion vector [rad], shape (3,); rotation: its orientation, shape (3, 3).
+
     Returns:
         {'omega_target' [rad/s], 'H_target' [kg m^2/s], 'phi_target' [rad],
         'com_velocity_target' [m/s]}, each shape (3,). A target the behavior leaves free is the

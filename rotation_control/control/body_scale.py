@@ -25,8 +25,11 @@ SCALES = {
 
 
 def scaled(value, robot, where):
-    """The setting `value` for `robot`: a number as it is, or ``{<scale>: f}`` times the robot's
-    scale (module docstring). Raises ConfigError naming `where` and the valid forms."""
+    """The setting `value` for `robot`: a number as it is, or ``{<scale>: f}`` times a scale.
+
+    The scale is the robot's (module docstring). Raises ConfigError naming `where` and the valid
+    forms.
+    """
     if isinstance(value, dict):
         if len(value) != 1 or next(iter(value)) not in SCALES:
             raise ConfigError(f'{where}: a scaled setting is one of '

@@ -54,8 +54,10 @@ def segment_excursion(robot, angles, poses, axis=(0.0, 1.0, 0.0), samples=40):
 
 
 def keyframe_phases(robot, angles, poses, axis=(0.0, 1.0, 0.0), cycle=None):
-    """Each keyframe's excursion φ_r from the first [rad], shape (K,); scaled so the last is
-    `cycle` when given (2π for one cycle of a periodic roll)."""
+    """Each keyframe's excursion φ_r from the first [rad], shape (K,).
+
+    Scaled so the last is `cycle` when given (2π for one cycle of a periodic roll).
+    """
     phases = np.concatenate([[0.0], np.cumsum(segment_excursion(robot, angles, poses, axis))])
     if cycle is not None:
         if phases[-1] <= 0:
@@ -66,8 +68,9 @@ def keyframe_phases(robot, angles, poses, axis=(0.0, 1.0, 0.0), cycle=None):
 
 
 def touching_angle(robot, joints, contacts, bounds, axis=(0.0, 1.0, 0.0), grid=200):
-    """Base rotation about `axis` in `bounds` [rad] at which the two named contacts touch the
-    ground together (both lowest), by bisection on their height difference.
+    """Base rotation about `axis` in `bounds` [rad] at which the two named contacts touch together.
+
+    Both are then the lowest points; found by bisection on their height difference.
 
     Raises:
         ConfigError: no such rotation in `bounds`.
@@ -104,8 +107,9 @@ def touching_angle(robot, joints, contacts, bounds, axis=(0.0, 1.0, 0.0), grid=2
 
 
 def motion_from_keys(robot, spec, angular_velocity, subdivisions=4, axis=(0.0, 1.0, 0.0)):
-    """A periodic reference motion (the mapping of a ``config/motions/*.yaml`` file) from keys
-    given by contact events.
+    """A periodic reference motion from keys given by contact events.
+
+    The result is the mapping of a ``config/motions/*.yaml`` file.
 
     Args:
         robot: the robot model.

@@ -38,8 +38,11 @@ class QpSolution:
 
 
 def solver_settings(name, config=None, given=None):
-    """Settings of the controller's solver `name`: the section `name` of `config` (the
-    controller config; config/wbc.yaml when None) with the keyword arguments `given` over it."""
+    """Settings of the controller's solver `name`.
+
+    They are the section `name` of `config` (the controller config; config/wbc.yaml when None)
+    with the keyword arguments `given` over it.
+    """
     if config is None:
         config, _ = load_yaml('wbc.yaml')
     settings = {**config.get(name, {}), **(given or {})}
@@ -202,8 +205,10 @@ _DAQP_STATUS = {1: 'solved', 2: 'solved_soft', -1: 'infeasible', -2: 'cycling',
 
 
 def _settings(name, config, given, keys):
-    """The settings `keys` of solver `name` (see :func:`solver_settings`); a ConfigError names
-    a missing or unknown one."""
+    """The settings `keys` of solver `name` (see :func:`solver_settings`).
+
+    A ConfigError names a missing or unknown one.
+    """
     settings = solver_settings(name, config, given)
     unknown, missing = set(settings) - set(keys), set(keys) - set(settings)
     if unknown or missing:
@@ -214,8 +219,10 @@ def _settings(name, config, given, keys):
 
 
 def make_solver(name, config=None):
-    """The controller's QP solver called `name` in config/wbc.yaml's ``solver``, with its
-    settings from the controller config `config` (config/wbc.yaml when None)."""
+    """The controller's QP solver called `name` in config/wbc.yaml's ``solver``.
+
+    Its settings come from the controller config `config` (config/wbc.yaml when None).
+    """
     solvers = {'proxqp': ProxQpSolver, 'daqp': DaqpSolver}
     if name not in solvers:
         raise unknown_choice('QP solver', name, solvers, where='config/wbc.yaml (solver)')

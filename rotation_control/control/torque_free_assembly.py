@@ -158,8 +158,9 @@ def assemble(M, h, J, v, dt, rows, rows_b, rows_w, extra, extra_b, extra_w, tau_
 
 
 class QpAssembler:
-    """Builds the whole-body QP the solver gets for a fixed list of objectives (the dispatch of
-    the module doc).
+    """Builds the whole-body QP the solver gets for a fixed list of objectives.
+
+    It is the dispatch of the module doc.
 
     Args:
         objectives: the controller's objectives (see control/objectives).
@@ -193,9 +194,12 @@ class QpAssembler:
         return found[0] if found else None
 
     def build(self, ctx):
-        """The QP of `ctx`: a :class:`~rotation_control.control.torque_elimination.TorqueFreeProblem`
-        (a :class:`~rotation_control.control.wbc_problem.WbcProblem` with tau when
-        ``eliminate_torques`` is off)."""
+        """The QP of `ctx`.
+
+        A :class:`~rotation_control.control.torque_elimination.TorqueFreeProblem` (a
+        :class:`~rotation_control.control.wbc_problem.WbcProblem` with tau when
+        ``eliminate_torques`` is off).
+        """
         if not self.eliminate_torques:
             return build_problem(ctx, self.objectives)
         if not self.compiled:
@@ -260,8 +264,10 @@ class QpAssembler:
                         blend_d, tau_b, 0.0 if blend_target is None else float(blend.weight))
 
     def _extra_rows(self, ctx):
-        """(R, b_R, w_R) of the ``acceleration_rows`` objectives (none: zero rows), or None when
-        one of them gives no rows on a alone this tick."""
+        """(R, b_R, w_R) of the ``acceleration_rows`` objectives (none: zero rows), or None.
+
+        None when one of them gives no rows on a alone this tick.
+        """
         if not self.others:
             if self._no_rows is None:
                 self._no_rows = (np.zeros((0, ctx.robot.nv)), np.zeros(0), 0.0)

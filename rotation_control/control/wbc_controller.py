@@ -99,8 +99,10 @@ def _resolve_gains(cfg, where):
 
 
 def _scaled_settings(cfg, robot, where='controller config'):
-    """`cfg` with the contact margin [m] and the supervisor's thresholds [N], [N m] for `robot`
-    (given as fractions of its height and weight: control/body_scale.py)."""
+    """`cfg` with the contact margin [m] and the supervisor's thresholds [N], [N m] for `robot`.
+
+    They are given as fractions of its height and weight (control/body_scale.py).
+    """
     cfg = dict(cfg)
     cfg['contact_margin'] = scaled(cfg['contact_margin'], robot, f'{where}: contact_margin')
     cfg['supervisor'] = {key: scaled(value, robot, f'{where}: supervisor.{key}')
@@ -249,9 +251,12 @@ class WholeBodyController:
         return problem, solution
 
     def build(self, ctx):
-        """The QP of `ctx` the solver gets: with ``eliminate_torques`` (the default) the smaller
-        one without tau (see :mod:`rotation_control.control.torque_elimination`), else the full
-        WbcProblem (the dispatch: :class:`~rotation_control.control.torque_free_assembly.QpAssembler`)."""
+        """The QP of `ctx` the solver gets.
+
+        With ``eliminate_torques`` (the default) the smaller one without tau (see
+        :mod:`rotation_control.control.torque_elimination`), else the full WbcProblem (the
+        dispatch: :class:`~rotation_control.control.torque_free_assembly.QpAssembler`).
+        """
         return self.assembler.build(ctx)
 
     def solve_problem(self, problem):

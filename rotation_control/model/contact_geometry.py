@@ -29,8 +29,10 @@ _DIRECTIONS = np.array([[x, y, z] for x in (-1, 0, 1) for y in (-1, 0, 1) for z 
 
 
 def support_points(vertices):
-    """Support points of a point cloud's convex hull in the 26 cube directions, shape (m, 3),
-    m <= 26 (duplicates removed, first-seen order)."""
+    """Support points of a point cloud's convex hull in the 26 cube directions, shape (m, 3).
+
+    m <= 26 (duplicates removed, first-seen order).
+    """
     vertices = np.asarray(vertices, dtype=float).reshape(-1, 3)
     picks = np.argmax(vertices @ _DIRECTIONS.T, axis=0)
     _, first = np.unique(picks, return_index=True)
@@ -38,9 +40,11 @@ def support_points(vertices):
 
 
 def shape_points(shape):
-    """(kind, size, points (m, 3), radius [m]) of a coal collision shape, or None when the shape
-    is none of :data:`KINDS`. `size`: radius (1,), half extents (3,), (radius, half length) (2,)
-    or the mesh's bounding half extents (3,)."""
+    """(kind, size, points (m, 3), radius [m]) of a coal collision shape.
+
+    None when the shape is none of :data:`KINDS`. `size`: radius (1,), half extents (3,),
+    (radius, half length) (2,) or the mesh's bounding half extents (3,).
+    """
     name = type(shape).__name__
     if name == 'Sphere':
         r = float(shape.radius)
@@ -123,8 +127,11 @@ class ContactGeometry:
         return self.is_head or not self.controlled
 
     def corners_local(self):
-        """The collision points in the primitive frame, shape (m, 3): a box's 8 corners, a
-        sphere's centre, a capsule's 2 end centres, a cylinder's rim or a mesh's support points."""
+        """The collision points in the primitive frame, shape (m, 3).
+
+        A box's 8 corners, a sphere's centre, a capsule's 2 end centres, a cylinder's rim or a
+        mesh's support points.
+        """
         return self.points
 
     def lowest_point(self, world_from_joint, up=np.array([0.0, 0.0, 1.0])):
@@ -137,8 +144,10 @@ class ContactGeometry:
         return self.lowest_corner(world_from_joint, up)[1]
 
     def lowest_corner(self, world_from_joint, up=np.array([0.0, 0.0, 1.0])):
-        """(index into ``corners_local()``, world point) of the lowest point along ``up``: the
-        lowest collision point, less the radius along ``up``."""
+        """(index into ``corners_local()``, world point) of the lowest point along ``up``.
+
+        It is the lowest collision point, less the radius along ``up``.
+        """
         frame = world_from_joint * self.placement
         pts = frame.rotation @ self.points.T + frame.translation[:, None]
         i = int(np.argmin(up @ pts))

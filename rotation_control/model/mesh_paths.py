@@ -90,10 +90,12 @@ def resolve_uri(uri, urdf_dir, package_dirs=()):
 
 
 def resolved_urdf_text(urdf_text, urdf_dir, package_dirs=()):
-    """`urdf_text` with every ``<mesh filename>`` an absolute path (the text is unchanged when
-    the URDF has no meshes). Raises ModelError for a collision mesh that cannot be found; a
-    visual mesh that cannot be found is left as it is (neither pinocchio's collision model nor
-    MuJoCo, which drops visuals, reads it)."""
+    """`urdf_text` with every ``<mesh filename>`` an absolute path.
+
+    The text is unchanged when the URDF has no meshes. Raises ModelError for a collision mesh that
+    cannot be found; a visual mesh that cannot be found is left as it is (neither pinocchio's
+    collision model nor MuJoCo, which drops visuals, reads it).
+    """
     if '<mesh' not in urdf_text:
         return urdf_text
     try:

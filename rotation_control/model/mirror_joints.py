@@ -32,8 +32,9 @@ def _swapped(name):
 
 
 def structural_pairs(robot, tolerance=1e-3):
-    """Mirrored actuated joint pairs of `robot`: (left indices, right indices, signs), arrays of
-    shape (p,), indices into ``robot.joint_names``, left joints in joint order.
+    """Mirrored actuated joint pairs of `robot`: (left indices, right indices, signs).
+
+    Arrays of shape (p,), indices into ``robot.joint_names``, left joints in joint order.
 
     Args:
         tolerance: how far [fraction of the robot's height] an origin may be from the reflected

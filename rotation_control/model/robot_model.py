@@ -34,7 +34,8 @@ def _collision_names(urdf_text, path):
 
     A collision's ``name`` attribute when it has one that no other collision has; otherwise
     ``<link>_<i>``, its index among the link's collisions (xacro output often names every
-    collision alike, or none)."""
+    collision alike, or none).
+    """
     try:
         root = ET.fromstring(urdf_text)
     except ET.ParseError as exc:
@@ -140,8 +141,11 @@ class RobotModel:
 
     @classmethod
     def from_config(cls, config, config_file='<config>'):
-        """Build from a parsed robot config mapping. Its ``urdf`` key names the URDF: an
-        absolute path, a path relative to the config file's folder, or a file name under urdf/."""
+        """Build from a parsed robot config mapping.
+
+        Its ``urdf`` key names the URDF: an absolute path, a path relative to the config file's
+        folder, or a file name under urdf/.
+        """
         from rotation_control.validation import check_robot_config
         check_robot_config(config, config_file)
         text = str(require(config, 'urdf', config_file, 'path of the URDF'))
@@ -167,8 +171,10 @@ class RobotModel:
         return cls(path, config, config_file)
 
     def resolved_urdf_text(self, urdf_text=None):
-        """The URDF text (default: this robot's) with every mesh path absolute
-        (:mod:`rotation_control.model.mesh_paths`): what pinocchio and MuJoCo load."""
+        """The URDF text (default: this robot's) with every mesh path absolute.
+
+        What pinocchio and MuJoCo load (:mod:`rotation_control.model.mesh_paths`).
+        """
         try:
             return resolved_urdf_text(self.urdf_text if urdf_text is None else urdf_text,
                                       self.urdf_path.parent, self.package_dirs)
@@ -189,9 +195,11 @@ class RobotModel:
                                  f"{self.urdf_path.name}; joints: {', '.join(self.joint_names)}")
 
     def _build_contacts(self, config, geometry, collision_names):
-        """Every collision shape pinocchio loaded, as contact geometry (in file order). The
-        config's optional ``contacts`` (link names: all of a link's collisions; or collision
-        names) says which of them the controller may use; the rest still collide."""
+        """Every collision shape pinocchio loaded, as contact geometry (in file order).
+
+        The config's optional ``contacts`` (link names: all of a link's collisions; or collision
+        names) says which of them the controller may use; the rest still collide.
+        """
         by_name, links = {}, {}
         for obj in geometry.geometryObjects:
             link = self.model.frames[obj.parentFrame].name
@@ -237,8 +245,10 @@ class RobotModel:
 
     @property
     def foot_contacts(self):
-        """Indices into :attr:`contacts` of all geometry on the feet links (config ``feet``),
-        sides in sorted order."""
+        """Indices into :attr:`contacts` of all geometry on the feet links (config ``feet``).
+
+        Sides in sorted order.
+        """
         return [k for side in sorted(self.feet) for k in self.link_contacts(self.feet[side])]
 
     def _apply_actuators(self, config):
@@ -383,8 +393,10 @@ class RobotModel:
         return min(points, key=lambda p: p[2])
 
     def contact_index(self, name):
-        """Index in :attr:`contacts` of the collision `name`, or of the one collision of link
-        `name` (a link with several: :meth:`link_contacts`)."""
+        """Index in :attr:`contacts` of the collision `name`, or of the one collision of link `name`.
+
+        For a link with several, see :meth:`link_contacts`.
+        """
         names = [c.name for c in self.contacts]
         if name in names:
             return names.index(name)

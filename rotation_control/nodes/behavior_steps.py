@@ -68,9 +68,11 @@ class BehaviorStep:
         return [self.names[k] for k in active]
 
     def last_decisions(self):
-        """The supervisor's decisions with their reasons of the last :meth:`active_contacts`
-        (a :class:`rotation_control.control.supervisor_decisions.Decisions`), or None. Built
-        when asked (only when someone listens)."""
+        """The supervisor's decisions with their reasons of the last :meth:`active_contacts`, or None.
+
+        A :class:`rotation_control.control.supervisor_decisions.Decisions`, built when asked (only
+        when someone listens).
+        """
         from rotation_control.control import supervisor_decisions as sd
         if self.decisions is None:
             return None
@@ -79,9 +81,11 @@ class BehaviorStep:
         return sd.from_controller(self.qp)
 
     def tracked_targets(self):
-        """The last command's targets as the indices they steer (``phi_target`` [rad],
-        ``H_target`` [kg m^2/s], ``omega_target`` [rad/s], ``com_velocity_target`` [m/s], each
-        shape (3,); qp_behavior.tracked_targets), or None for behaviors without a QP."""
+        """The last command's targets as the indices they steer, or None for behaviors without a QP.
+
+        ``phi_target`` [rad], ``H_target`` [kg m^2/s], ``omega_target`` [rad/s],
+        ``com_velocity_target`` [m/s], each shape (3,) (qp_behavior.tracked_targets).
+        """
         if self._tracked is None:
             return None
         from rotation_control.behaviors.qp_behavior import tracked_targets

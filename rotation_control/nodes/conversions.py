@@ -164,8 +164,11 @@ def quaternion_stamped(ns, quat_xyzw, frame_id='odom'):
 
 
 def diagnostic_status(fields):
-    """diagnostic_msgs/DiagnosticStatus of a dict of its fields (``level`` an int 0-3, ``values``
-    a list of ``{'key', 'value'}``), as run_topics.qp_status and decisions_status build them."""
+    """diagnostic_msgs/DiagnosticStatus of a dict of its fields.
+
+    ``level`` is an int 0-3, ``values`` a list of ``{'key', 'value'}``, as run_topics.qp_status
+    and decisions_status build them.
+    """
     from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
     return DiagnosticStatus(level=bytes([int(fields['level'])]), name=fields['name'],
                             message=fields['message'], hardware_id=fields['hardware_id'],

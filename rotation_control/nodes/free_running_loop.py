@@ -1,8 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The free-running control loop of the `hardware_interface` node (hardware, or ``lockstep:
-false``): a fixed-rate loop with deadline accounting that applies the newest valid command, or
-the safe command, each tick; on the servo bus it arms first (see the node's module doc).
+"""The free-running control loop of the `hardware_interface` node (hardware, or ``lockstep: false``).
+
+A fixed-rate loop with deadline accounting that applies the newest valid command, or the safe
+command, each tick; on the servo bus it arms first (see the node's module doc).
 
 A mixin of :class:`~rotation_control.nodes.hardware_interface.HardwareInterface`: it uses the
 node's plant, parameters, publishers and counters.
@@ -19,8 +20,11 @@ class FreeRunningLoop:
     """The loop thread's ticks of the hardware interface."""
 
     def _free_run(self):
-        """Fixed-rate loop: tick k is due to finish by its start slot + one period; a tick that
-        finishes later is a deadline miss, and the schedule restarts from its end (no burst)."""
+        """Fixed-rate loop: tick k is due to finish by its start slot + one period.
+
+        A tick that finishes later is a deadline miss, and the schedule restarts from its end (no
+        burst).
+        """
         period = self.dt
         self.tick_durations = collections.deque(maxlen=100000)
         self._set_realtime(self.p('realtime_priority'))
@@ -100,9 +104,11 @@ class FreeRunningLoop:
                 self._publish_servo_tick()
 
     def _watch_driver_state(self):
-        """On entering or leaving the driver's safe state, publish /diagnostics at once; the
-        ERROR of a safe state is latched until published (one shorter than the diagnostics
-        period still shows)."""
+        """On entering or leaving the driver's safe state, publish /diagnostics at once.
+
+        The ERROR of a safe state is latched until published (one shorter than the diagnostics
+        period still shows).
+        """
         state = self.plant.driver.state.value
         previous, self._driver_state = getattr(self, '_driver_state', state), state
         if state == previous:

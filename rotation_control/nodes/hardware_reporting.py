@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""What the `hardware_interface` node reports: counters and timing figures, its /diagnostics
-status, and the tick statistics file written at shutdown.
+"""What the `hardware_interface` node reports: counters, timing, /diagnostics, tick statistics.
+
+Its counters and timing figures, its /diagnostics status, and the tick statistics file written at
+shutdown.
 
 A mixin of :class:`~rotation_control.nodes.hardware_interface.HardwareInterface`.
 """

@@ -120,10 +120,12 @@ _KEY = b'stamp_ns\x00'
 
 
 def _key_value_stamp(data):
-    """The ``stamp_ns`` KeyValue of a DiagnosticStatus' CDR bytes, or None: after the key's
-    string comes the value's uint32 length, aligned to 4 from the CDR origin (byte 4; padding
-    bytes are not zeroed by every serializer, so the value is read by its length), then the
-    digits."""
+    """The ``stamp_ns`` KeyValue of a DiagnosticStatus' CDR bytes, or None.
+
+    After the key's string comes the value's uint32 length, aligned to 4 from the CDR origin
+    (byte 4; padding bytes are not zeroed by every serializer, so the value is read by its
+    length), then the digits.
+    """
     at = data.find(_KEY)
     if at < 0:
         return None
@@ -238,9 +240,11 @@ class RecorderNode(Node):
             self._write(topic, encoder(self.types[topic])(message), t_ns)
 
     def drain(self, quiet=DRAIN_QUIET, limit=DRAIN_LIMIT):
-        """Take what the subscriptions' caches still hold (a stop comes while the last ticks are
-        in them: the graph's processes stop together), until none came for `quiet` [s] or
-        `limit` [s] passed. Returns the messages taken."""
+        """Take what the subscriptions' caches still hold; returns the messages taken.
+
+        A stop comes while the last ticks are in them (the graph's processes stop together); this
+        takes messages until none came for `quiet` [s] or `limit` [s] passed.
+        """
         import time
         taken, start = 0, time.monotonic()
         last = start
@@ -262,8 +266,10 @@ class RecorderNode(Node):
         return taken
 
     def close(self):
-        """Record what the subscriptions still hold, complete the MCAP file (summary, footer)
-        and stop the view."""
+        """Record what the subscriptions still hold, complete the MCAP file and stop the view.
+
+        Completing the file writes its summary and footer.
+        """
         try:
             taken = self.drain()
             if taken:

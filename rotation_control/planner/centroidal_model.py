@@ -39,6 +39,7 @@ def state_rate(y, forces, contact_points, radii_rate, rotation_rate, mass, gravi
         radii_rate, rotation_rate: e_dot [m/s] and v_dot [rad/s], shape (3, K).
         mass: total mass [kg]; gravity: shape (3,) [m/s^2].
         ops: :data:`~rotation_control.planner.array_math.NUMPY` or a casadi backend.
+
     Returns:
         y_dot, shape (18, K), built with ``ops.stack``.
     """

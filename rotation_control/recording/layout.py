@@ -95,8 +95,10 @@ def panel_ids(node):
 
 
 def message_paths(layout_json):
-    """[(panel id, topic, [fields], timestamp method)] of every message path a layout's panels
-    read (Plot and StateTransitions series: ``/topic.field.field``)."""
+    """[(panel id, topic, [fields], timestamp method)] of every message path a layout's panels read.
+
+    The paths are the Plot and StateTransitions series: ``/topic.field.field``.
+    """
     out = []
     for panel_id, config in layout_json['configById'].items():
         for series in config.get('paths', []):
@@ -107,8 +109,10 @@ def message_paths(layout_json):
 
 
 def topics_used(layout_json):
-    """Every topic a layout's panels read: message paths, the 3D panel's topics and the topics
-    of its layers (the URDF's)."""
+    """Every topic a layout's panels read.
+
+    Message paths, the 3D panel's topics and the topics of its layers (the URDF's).
+    """
     out = {topic for _, topic, _, _ in message_paths(layout_json)}
     for config in layout_json['configById'].values():
         out.update(config.get('topics', {}))

@@ -279,8 +279,9 @@ class RunTopics:
 
 
 def target_messages(t_ns, frame_id, tracked):
-    """[(topic, geometry_msgs/Vector3Stamped)] of one tick's tracked targets on
-    ``/rotation_targets/{excursion,angular_momentum,angular_velocity,com_velocity}``.
+    """[(topic, geometry_msgs/Vector3Stamped)] of one tick's tracked targets.
+
+    The topics are ``/rotation_targets/{excursion,angular_momentum,angular_velocity,com_velocity}``.
 
     Args:
         t_ns: the tick's stamp [ns]; frame_id: the world frame (odom).
@@ -293,9 +294,10 @@ def target_messages(t_ns, frame_id, tracked):
 
 
 def qp_status(t_ns, ok, output, failures, gamma=None):
-    """diagnostic_msgs/DiagnosticStatus of one tick's QP: OK, or ERROR when it failed and joint
-    damping was commanded. Values: the tick's stamp, ok, failures so far, gamma (Eq. 7) and each
-    pass's solver status and iterations.
+    """diagnostic_msgs/DiagnosticStatus of one tick's QP.
+
+    OK, or ERROR when it failed and joint damping was commanded. Values: the tick's stamp, ok,
+    failures so far, gamma (Eq. 7) and each pass's solver status and iterations.
 
     Args:
         t_ns: the tick's stamp [ns]; ok: whether the QP gave the torques.

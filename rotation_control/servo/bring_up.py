@@ -1,8 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""Servo bring-up for :class:`~rotation_control.servo.driver.ServoDriver`: open the port, check
-every servo (model number, firmware, hardware errors), write its settings, warn about a slow USB
-latency timer, and turn torque on from the present positions or off.
+"""Servo bring-up for :class:`~rotation_control.servo.driver.ServoDriver`.
+
+Open the port, check every servo (model number, firmware, hardware errors), write its settings,
+warn about a slow USB latency timer, and turn torque on from the present positions or off.
 
 A mixin: it reads and writes the driver's state (``bus``, ``config``, ``joints``, counters).
 """

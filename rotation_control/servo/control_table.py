@@ -95,8 +95,10 @@ TABLE_SIZE = 147          # bytes 0..146 are emulated; indirect addresses are no
 
 
 def block(first, last=None):
-    """(address, length) of the items `first` .. `last` (`first` alone when `last` is None),
-    for a (Sync) Read or Write of consecutive items by name."""
+    """(address, length) of the items `first` .. `last` (`first` alone when `last` is None).
+
+    For a (Sync) Read or Write of consecutive items by name.
+    """
     start, end = TABLE[first], TABLE[last or first]
     return start.address, end.address + end.size - start.address
 

@@ -1,7 +1,9 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""The servo driver's status for ``/diagnostics``: counters, the recent faults' window and the
-level (ok, warn, error) of :class:`~rotation_control.servo.driver.ServoDriver`.
+"""The servo driver's status for ``/diagnostics``.
+
+Counters, the recent faults' window and the level (ok, warn, error) of
+:class:`~rotation_control.servo.driver.ServoDriver`.
 
 A mixin: it reads the driver's state (``state``, ``counters``, ``settings``, ``clock``).
 """
@@ -25,9 +27,11 @@ class DriverStatus:
     """Plain-data status and health level of the servo driver."""
 
     def status(self):
-        """Plain-data status for /diagnostics: state, `level` ('ok', 'warn', 'error'; see
-        :meth:`_level`), counters since start, the last `warn_window`'s faults, hardware errors
-        by servo, the last error, warnings."""
+        """Plain-data status for /diagnostics.
+
+        State, `level` ('ok', 'warn', 'error'; see :meth:`_level`), counters since start, the
+        last `warn_window`'s faults, hardware errors by servo, the last error, warnings.
+        """
         return {
             'state': self.state.value,
             'level': self._level(),
@@ -54,18 +58,20 @@ class DriverStatus:
             self._recent.popleft()
 
     def recent_faults(self):
-        """Failed ticks, refused commands and retried transfers of the last `warn_window` s,
-        by kind."""
+        """Failed ticks, refused commands and retried transfers of the last `warn_window` s, by kind."""
         self._forget_before(self.clock() - self.settings.warn_window)
         return dict(collections.Counter(kind for _, kind in self._recent))
 
     def _level(self):
-        """'error' in the safe state; 'warn' with warnings, after a hardware error (until the
-        driver is made again), for `warn_window` after a failed tick or a refused command, and
-        while more than `warn_retries` retried transfers fall within that window; else 'ok'.
+        """The driver's level: 'error', 'warn' or 'ok'.
+
+        'error' in the safe state; 'warn' with warnings, after a hardware error (until the driver
+        is made again), for `warn_window` after a failed tick or a refused command, and while more
+        than `warn_retries` retried transfers fall within that window; else 'ok'.
 
         A transfer that one retry recovered leaves the tick intact (it is counted): a bus that
-        drops a reply now and then is healthy, one that does it every second is not."""
+        drops a reply now and then is healthy, one that does it every second is not.
+        """
         if self.state == State.SAFE:
             return 'error'
         recent = self.recent_faults()

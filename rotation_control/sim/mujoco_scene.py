@@ -91,8 +91,10 @@ def _one_line(exc):
 
 
 def _unique_collision_names(urdf_text, robot):
-    """The URDF text with each <collision> named as the robot model names it (MuJoCo warns on
-    stderr about a repeated name and leaves that geom unnamed)."""
+    """The URDF text with each <collision> named as the robot model names it.
+
+    MuJoCo warns on stderr about a repeated name and leaves that geom unnamed.
+    """
     root = ET.fromstring(urdf_text)
     for link in root.findall('link'):
         for i, col in enumerate(link.findall('collision')):
@@ -103,8 +105,11 @@ def _unique_collision_names(urdf_text, robot):
 
 
 def _name_collision_geoms(spec, robot):
-    """Give each link's geoms the robot model's collision names, in URDF order (MuJoCo leaves an
-    unnamed <collision> unnamed and keeps a repeated name, which would not compile)."""
+    """Give each link's geoms the robot model's collision names, in URDF order.
+
+    MuJoCo leaves an unnamed <collision> unnamed and keeps a repeated name, which would not
+    compile.
+    """
     for body in spec.bodies:
         names = [n for (link, _), n in sorted(robot.collision_names.items()) if link == body.name]
         geoms = list(body.geoms)
@@ -118,8 +123,10 @@ def _name_collision_geoms(spec, robot):
 
 
 def compile_spec(spec, robot):
-    """``spec.compile()``, a MuJoCo compile error (a mesh it cannot read, a degenerate inertia)
-    as a ModelError naming the URDF."""
+    """``spec.compile()``, with a MuJoCo compile error as a ModelError naming the URDF.
+
+    Such errors are a mesh it cannot read or a degenerate inertia.
+    """
     try:
         return spec.compile()
     except ValueError as exc:

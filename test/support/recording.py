@@ -137,8 +137,11 @@ PER_TICK_TOPICS = ['/tf', '/joint_states', '/rotation_indices/excursion',
 
 
 def check_issue_topics(messages, types, with_plan=False):
-    """Every topic of ISSUE_TOPICS (and the plan's) is in the recording with its type and at
-    least one message; a /contact_forces/<geometry> topic per geometry that touched."""
+    """Every topic of ISSUE_TOPICS (and the plan's) is in the recording with a message.
+
+    Each has its type and at least one message; a /contact_forces/<geometry> topic per geometry
+    that touched.
+    """
     wanted = dict(ISSUE_TOPICS, **({PLAN_TOPIC[0]: PLAN_TOPIC[1]} if with_plan else {}))
     for topic, msg_type in wanted.items():
         if topic.endswith('/'):
@@ -157,10 +160,12 @@ def status_values(msg):
 
 
 def check_decisions(messages, contact_names):
-    """The supervisor's decisions, tick for tick: the kept set is the active set published at
-    the same stamp, and each decision agrees with the numbers it gives (Section VI: kept iff
-    its pass-1 force or torque about the CM is above the threshold it states). Returns the
-    number of (tick, geometry) decisions of each kind."""
+    """The supervisor's decisions, tick for tick; returns the number of decisions of each kind.
+
+    The kept set is the active set published at the same stamp, and each decision agrees with
+    the numbers it gives (Section VI: kept iff its pass-1 force or torque about the CM is above
+    the threshold it states). The count is of (tick, geometry) decisions.
+    """
     active = {}
     for _, m in messages['/active_contacts']:
         body = yaml.safe_load(m.data)
@@ -196,8 +201,9 @@ def _resolve(msg, fields):
 
 
 def check_foxglove_layout(layout_json, messages, types):
-    """`layout_json` is a layout Foxglove's Import from file reads, and every panel reads what
-    the recording holds.
+    """`layout_json` is a layout Foxglove reads, and every panel reads what the recording holds.
+
+    Foxglove reads it with Import from file.
 
     The structure is the app's layout data (foxglove/studio ``LayoutData``: ``configById``,
     ``layout``, ``globalVariables``, ``userNodes``; a panel id ``<type>!<suffix>``; the layout a

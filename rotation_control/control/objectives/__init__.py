@@ -111,9 +111,11 @@ class Objective:
 
     @classmethod
     def from_config(cls, robot, section):
-        """The objective of config section `section` (a mapping) for `robot`, or None to leave
-        it out of the controller: an objective whose ``weight`` is zero everywhere adds nothing
-        to the QP (e.g. the symmetry objective, off by default)."""
+        """The objective of config section `section` (a mapping) for `robot`, or None.
+
+        None leaves it out of the controller: an objective whose ``weight`` is zero everywhere
+        adds nothing to the QP (e.g. the symmetry objective, off by default).
+        """
         objective = cls(**section)
         if not np.any(np.asarray(objective.weight) != 0):
             return None
@@ -124,11 +126,14 @@ class Objective:
         raise NotImplementedError(f'{type(self).__name__} does not define terms(ctx)')
 
     def acceleration_rows(self, ctx):
-        """(R, b, w): this tick's terms as rows R a = b on the accelerations, R shape (r, nv),
-        b (r,), w scalar or (r,) (r may be 0), for the compiled assembly's
-        ``'acceleration_rows'`` slot; None when a term is on other variables (or the identity).
+        """This tick's terms as rows R a = b on the accelerations, or None.
 
-        This default reads :meth:`terms`; an objective may compute the rows directly."""
+        Returns (R, b, w): R shape (r, nv), b (r,), w scalar or (r,) (r may be 0), for the
+        compiled assembly's ``'acceleration_rows'`` slot; None when a term is on other variables
+        (or the identity).
+
+        This default reads :meth:`terms`; an objective may compute the rows directly.
+        """
         terms = self.terms(ctx)
         if any(t.cols != ctx.vars.a or t.A is None for t in terms):
             return None
@@ -149,9 +154,11 @@ def objective_classes():
 
 
 def make_objectives(robot, config):
-    """The controller's objectives for `robot`: one per section of `config` (config/wbc.yaml
-    merged with the overrides) that names an objective class, in the config's order; those
-    whose :meth:`Objective.from_config` leaves them out are not made."""
+    """The controller's objectives for `robot`, one per section of `config` naming an objective class.
+
+    `config` is config/wbc.yaml merged with the overrides; the objectives come in the config's
+    order, and those whose :meth:`Objective.from_config` leaves them out are not made.
+    """
     classes = objective_classes()
     made = (classes[key].from_config(robot, section) for key, section in config.items()
             if key in classes)

@@ -47,10 +47,13 @@ MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) pla
 
 
 def mirror_pairs(robot):
-    """Mirrored joint pairs of `robot`: (left indices, right indices, signs), arrays of shape (p,),
-    from the model's structure, names only a hint (:func:`rotation_control.model.mirror_joints.
-    structural_pairs`: origins and axes reflected through the sagittal plane, mirror-symmetric
-    subtrees). The sign s makes theta_l = s theta_r the mirror image, s = -u_r . (M u_l)."""
+    """Mirrored joint pairs of `robot`: (left indices, right indices, signs), arrays of shape (p,).
+
+    They come from the model's structure, names only a hint
+    (:func:`rotation_control.model.mirror_joints.structural_pairs`: origins and axes reflected
+    through the sagittal plane, mirror-symmetric subtrees). The sign s makes theta_l = s theta_r
+    the mirror image, s = -u_r . (M u_l).
+    """
     return structural_pairs(robot)
 
 

@@ -1,7 +1,8 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""Zero-work contact condition as a heavily weighted objective (Section V), and the small
-regularization weights that keep the QP strictly convex.
+"""Zero-work contact condition as a heavily weighted objective (Section V), and the QP's regularization.
+
+The small regularization weights keep the QP strictly convex.
 
 The post-half-step velocity of each contact point, v_{t+h} = J (v + h a) (after velocity
 integration, before position integration), is driven to zero with weight Wv = 1000.
@@ -50,8 +51,10 @@ class ZeroWorkObjective(Objective):
 
 
 class RegularizationObjective(Objective):
-    """Small weights on a, tau and gamma so the QP is strictly convex (config/wbc.yaml's
-    ``regularization``)."""
+    """Small weights on a, tau and gamma so the QP is strictly convex.
+
+    The settings are config/wbc.yaml's ``regularization``.
+    """
 
     name = 'regularization'
     uses_points = False
@@ -79,8 +82,10 @@ class RegularizationObjective(Objective):
 
 
 class ForceRegularizationObjective(Objective):
-    """A small weight on the contact forces lambda (strict convexity in every pass; config/wbc.yaml's
-    ``regularization_lambda``)."""
+    """A small weight on the contact forces lambda (strict convexity in every pass).
+
+    The setting is config/wbc.yaml's ``regularization_lambda``.
+    """
 
     name = 'regularization_lambda'
     uses_points = True
