@@ -110,8 +110,8 @@ class ContactGeometry:
     kind: str
     size: np.ndarray
     is_head: bool
-    points: np.ndarray = None
-    radius: float = None
+    points: np.ndarray = None  # type: ignore[assignment]  # None: from kind and size (__post_init__)
+    radius: float = None  # type: ignore[assignment]  # None: from kind and size (__post_init__)
     controlled: bool = True
 
     def __post_init__(self):
@@ -122,11 +122,11 @@ class ContactGeometry:
             object.__setattr__(self, 'radius', float(self.size[0]) if self.kind == 'sphere' else 0.0)
 
     @property
-    def held_out(self):
+    def held_out(self) -> bool:
         """True when the controller may not push with it: a head link's, or not controlled."""
         return self.is_head or not self.controlled
 
-    def corners_local(self):
+    def corners_local(self) -> np.ndarray:
         """The collision points in the primitive frame, shape (m, 3).
 
         A box's 8 corners, a sphere's centre, a capsule's 2 end centres, a cylinder's rim or a
@@ -134,7 +134,8 @@ class ContactGeometry:
         """
         return self.points
 
-    def lowest_point(self, world_from_joint, up=np.array([0.0, 0.0, 1.0])):
+    def lowest_point(self, world_from_joint: pin.SE3,
+                     up: np.ndarray = np.array([0.0, 0.0, 1.0])) -> np.ndarray:
         """Return the shape's lowest point along ``up`` in the world, shape (3,).
 
         Args:
@@ -143,7 +144,8 @@ class ContactGeometry:
         """
         return self.lowest_corner(world_from_joint, up)[1]
 
-    def lowest_corner(self, world_from_joint, up=np.array([0.0, 0.0, 1.0])):
+    def lowest_corner(self, world_from_joint: pin.SE3,
+                      up: np.ndarray = np.array([0.0, 0.0, 1.0])) -> tuple[int, np.ndarray]:
         """(index into ``corners_local()``, world point) of the lowest point along ``up``.
 
         It is the lowest collision point, less the radius along ``up``.

@@ -11,6 +11,8 @@ The controller makes one objective of every class here whose :attr:`Objective.na
 in config/wbc.yaml, in that file's order (:func:`make_objectives`); docs/design/objectives.md says
 how to add one.
 """
+from __future__ import annotations
+
 import importlib
 import pkgutil
 from dataclasses import dataclass
@@ -51,7 +53,7 @@ def term(name: str, A: np.ndarray | None, b: ArrayLike, weight: float | ArrayLik
     return Term(name, A, np.asarray(b, dtype=float), w, cols)
 
 
-REGISTRY = {}   # config/wbc.yaml section name -> Objective subclass
+REGISTRY: dict[str, type[Objective]] = {}   # config/wbc.yaml section name -> Objective subclass
 
 
 class Objective:
@@ -99,10 +101,10 @@ class Objective:
         weight: the objective's weight (scalar or per row), as in its config section.
     """
 
-    name = None
+    name: str | None = None
     uses_points = False
     kernel_slot = 'acceleration_rows'
-    weight = 1.0
+    weight: float | ArrayLike = 1.0
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)

@@ -12,8 +12,9 @@ from functools import lru_cache
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from rotation_control.control.objectives import Objective, term
+from rotation_control.control.objectives import Objective, Term, term
 from rotation_control.control.objectives.pose_tracker import JointGains, pose_torque
 
 if TYPE_CHECKING:
@@ -27,7 +28,8 @@ class BlendObjective(Objective):
     uses_points = False
     kernel_slot = 'blend'
 
-    def __init__(self, kp, kd, weight):
+    def __init__(self, kp: float | ArrayLike | dict, kd: float | ArrayLike | dict,
+                 weight: float) -> None:
         self.kp, self.kd, self.weight = kp, kd, weight
         self.gains = JointGains(kp, kd)
 
@@ -39,7 +41,7 @@ class BlendObjective(Objective):
         kp, kd = self.gains.of(ctx.robot)
         return ctx.joint_inertia * kp * (ra - rb), pose_torque(ctx, rb, None, kp, kd)
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One term (tau_a - tau_b) gamma - tau = -tau_b on (tau, gamma), none without a blend."""
         target = self.target(ctx)
         if target is None:

@@ -14,8 +14,9 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
-from rotation_control.control.objectives import Objective, term
+from rotation_control.control.objectives import Objective, Term, term
 from rotation_control.indices import excursion_distance
 
 if TYPE_CHECKING:
@@ -37,7 +38,7 @@ class _MomentumObjective(Objective):
     uses_points = False
     kernel_slot = 'momentum'
 
-    def __init__(self, kp, kd, weight):
+    def __init__(self, kp: ArrayLike, kd: ArrayLike, weight: float | ArrayLike) -> None:
         self.kp, self.kd, self.weight = np.asarray(kp, float), np.asarray(kd, float), weight
 
     def target(self, ctx: ControlContext) -> np.ndarray | None:
@@ -49,7 +50,7 @@ class _MomentumObjective(Objective):
             return None
         return self.desired_rate(ctx) - ctx.Ag_bias[self.rows]
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One term Ag[rows] a = b (weight per world axis), none without a target."""
         b = self.target(ctx)
         if b is None:

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from rotation_control.control.objectives import Objective, term
+from rotation_control.control.objectives import Objective, Term, term
 from rotation_control.errors import ConfigError
 
 if TYPE_CHECKING:
@@ -69,7 +69,8 @@ class PoseObjective(Objective):
     uses_points = False
     kernel_slot = 'torque'
 
-    def __init__(self, kp, kd, weight):
+    def __init__(self, kp: float | ArrayLike | dict, kd: float | ArrayLike | dict,
+                 weight: float) -> None:
         self.kp, self.kd, self.weight = kp, kd, weight
         self.gains = JointGains(kp, kd)
 
@@ -81,7 +82,7 @@ class PoseObjective(Objective):
         kp, kd = self.gains.of(ctx.robot)
         return pose_torque(ctx, t.pose, t.pose_velocity, kp, kd)
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One diagonal term tau = tau_d, none without a pose."""
         tau_d = self.target(ctx)
         if tau_d is None:

@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from rotation_control._jit import njit
-from rotation_control.control.objectives import Objective, term
+from rotation_control.control.objectives import Objective, Term, term
 from rotation_control.model.mirror_joints import structural_pairs
 
 if TYPE_CHECKING:
@@ -46,7 +46,7 @@ if TYPE_CHECKING:
 MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) plane
 
 
-def mirror_pairs(robot):
+def mirror_pairs(robot: RobotModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Mirrored joint pairs of `robot`: (left indices, right indices, signs), arrays of shape (p,).
 
     They come from the model's structure, names only a hint
@@ -95,7 +95,7 @@ class SymmetryObjective(Objective):
     uses_points = False
     kernel_slot = 'acceleration_rows'
 
-    def __init__(self, kp, kd, weight):
+    def __init__(self, kp: float, kd: float, weight: float) -> None:
         self.kp, self.kd, self.weight = float(kp), float(kd), weight
         self._robot: RobotModel | None = None
         self._pairs: Any = None   # mirror_pairs(self._robot)
@@ -116,7 +116,7 @@ class SymmetryObjective(Objective):
         A, b = self.rows(ctx)
         return A, b, self.weight
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One term of the pairs' rows on a, none for a robot without mirrored pairs."""
         A, b = self.rows(ctx)
         if A.shape[0] == 0:

@@ -10,9 +10,14 @@ integration, before position integration), is driven to zero with weight Wv = 10
 from __future__ import annotations
 
 from functools import lru_cache
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from rotation_control.control.objectives import Objective, Term, term
+
+if TYPE_CHECKING:
+    from rotation_control.control.wbc_problem import ControlContext
 
 
 def zero_work_weight(robot, section):
@@ -34,7 +39,7 @@ class ZeroWorkObjective(Objective):
     uses_points = True
     kernel_slot = 'zero_work'
 
-    def __init__(self, weight):
+    def __init__(self, weight: float) -> None:
         self.weight = weight
 
     @classmethod
@@ -42,7 +47,7 @@ class ZeroWorkObjective(Objective):
         """W_v from ``weight`` or ``normalised_weight`` (see :func:`zero_work_weight`)."""
         return cls(weight=zero_work_weight(robot, section))
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One term h J a = -J v over the contact points' rows, none without points."""
         if ctx.points.count == 0:
             return []
@@ -60,7 +65,7 @@ class RegularizationObjective(Objective):
     uses_points = False
     kernel_slot = 'regularization'
 
-    def __init__(self, weight_a, weight_tau, weight_gamma):
+    def __init__(self, weight_a: float, weight_tau: float, weight_gamma: float) -> None:
         self.weights = (weight_a, weight_tau, weight_gamma)
         self._w: dict[int, np.ndarray] = {}
 
@@ -69,7 +74,7 @@ class RegularizationObjective(Objective):
         """(w_a, w_tau, w_gamma)."""
         return self.weights
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One diagonal term (a, tau, gamma) = 0 over the contact-independent prefix of x."""
         vs = ctx.vars
         w = self._w.get(vs.n_fixed)
@@ -90,11 +95,12 @@ class ForceRegularizationObjective(Objective):
     name = 'regularization_lambda'
     uses_points = True
     kernel_slot = 'force_regularization'
+    weight: float   # a scalar (the kernel's slot takes one weight)
 
-    def __init__(self, weight):
+    def __init__(self, weight: float) -> None:
         self.weight = weight
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One diagonal term lambda = 0, none without points."""
         if ctx.points.count == 0:
             return []
