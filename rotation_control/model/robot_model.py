@@ -140,7 +140,7 @@ class RobotModel:
         return cls.from_config(data, path)
 
     @classmethod
-    def from_config(cls, config, config_file='<config>'):
+    def from_config(cls, config: dict, config_file: str | Path = '<config>') -> RobotModel:
         """Build from a parsed robot config mapping.
 
         Its ``urdf`` key names the URDF: an absolute path, a path relative to the config file's
@@ -170,7 +170,7 @@ class RobotModel:
                                  f'config ({beside}) nor under urdf/: {exc}') from exc
         return cls(path, config, config_file)
 
-    def resolved_urdf_text(self, urdf_text=None):
+    def resolved_urdf_text(self, urdf_text: str | None = None) -> str:
         """The URDF text (default: this robot's) with every mesh path absolute.
 
         What pinocchio and MuJoCo load (:mod:`rotation_control.model.mesh_paths`).
@@ -239,12 +239,12 @@ class RobotModel:
                              'a robot needs collision shapes (sphere, box, cylinder, mesh)')
         return tuple(contacts)
 
-    def link_contacts(self, link):
+    def link_contacts(self, link: str) -> list[int]:
         """Indices into :attr:`contacts` of the geometry on `link`, in order."""
         return [k for k, c in enumerate(self.contacts) if c.link == link]
 
     @property
-    def foot_contacts(self):
+    def foot_contacts(self) -> list[int]:
         """Indices into :attr:`contacts` of all geometry on the feet links (config ``feet``).
 
         Sides in sorted order.
@@ -392,7 +392,7 @@ class RobotModel:
         points = [c.lowest_point(self.data.oMi[c.joint_id]) for c in self.contacts]
         return min(points, key=lambda p: p[2])
 
-    def contact_index(self, name):
+    def contact_index(self, name: str) -> int:
         """Index in :attr:`contacts` of the collision `name`, or of the one collision of link `name`.
 
         For a link with several, see :meth:`link_contacts`.
