@@ -172,11 +172,11 @@ class Probe:
 def _deep(qos):
     """`qos` with a reader history deep enough for a probe slower than the graph.
 
-    A probe whose Python thread falls behind a fast lockstep graph still records every message.
+    A probe whose Python thread falls behind a fast lockstep graph still records every message;
+    latched topics too (a depth-1 reader of /flight_plan/stage lost 'takeoff' to 'flight' on a
+    loaded machine).
     """
-    from rclpy.qos import DurabilityPolicy, QoSProfile
-    if qos.durability == DurabilityPolicy.TRANSIENT_LOCAL:
-        return qos
+    from rclpy.qos import QoSProfile
     return QoSProfile(history=qos.history, depth=max(qos.depth, 10000),
                       reliability=qos.reliability, durability=qos.durability)
 
