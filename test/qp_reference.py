@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """An independent builder of the controller's torque-free QP, for the tests' cross-checks only.
 
 It builds the QP over y = (gamma, a, lambda) from the objectives' terms without forming the full
@@ -51,8 +53,10 @@ def torque_split(fixed, na):
 
 
 def _bounds_template(nv, npoints):
-    """lb, ub over y with what does not change from tick to tick: 0 <= gamma <= 1 and
-    lambda_N >= 0 (the joint accelerations' bounds are written per tick)."""
+    """lb, ub over y with what does not change from tick to tick.
+
+    0 <= gamma <= 1 and lambda_N >= 0 (the joint accelerations' bounds are written per tick).
+    """
     n = 1 + nv + 3 * npoints
     lb, ub = np.full(n, -np.inf), np.full(n, np.inf)
     lb[0], ub[0] = 0.0, 1.0

@@ -599,8 +599,11 @@ def test_solve_3x3_matches_numpy():
 
 
 def test_compiled_assembly_takes_other_objectives_rows_on_the_accelerations(robot, roll_qps):
-    """An objective beyond config/wbc.yaml's whose terms are rows on a alone stays on the
-    compiled path, and its QP equals the term-by-term one; one with terms elsewhere falls back."""
+    """A new objective with rows on the accelerations alone stays on the compiled path.
+
+    An objective beyond config/wbc.yaml's whose terms are rows on a alone stays on the
+    compiled path, and its QP equals the term-by-term one; one with terms elsewhere falls back.
+    """
     from qp_reference import build_torque_free_problem
     from rotation_control.control.objectives import Objective, term
     from rotation_control.control.torque_free_assembly import QpAssembler
@@ -632,10 +635,12 @@ def test_compiled_assembly_takes_other_objectives_rows_on_the_accelerations(robo
 
 
 def test_a_new_objective_is_one_class_plus_a_config_section(robot, roll_qps):
-    """An Objective subclass with a name is made by the controller from its config section alone,
-    in the config's order, left out at weight 0, and (rows on the accelerations) assembled by the
-    compiled kernel to the term-by-term QP; the controller's default objectives are exactly the
-    sections of config/wbc.yaml that name one."""
+    """An Objective subclass with a name is made by the controller from its config section alone.
+
+    It comes in the config's order, is left out at weight 0, and (rows on the accelerations) is
+    assembled by the compiled kernel to the term-by-term QP; the controller's default objectives
+    are exactly the sections of config/wbc.yaml that name one.
+    """
     from qp_reference import build_torque_free_problem
     from rotation_control.control import objectives as registry
     from rotation_control.control.objectives import Objective, make_objectives, term

@@ -1,3 +1,5 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Left/right joint pairs from the model's structure: mirror-symmetric kinematic subtrees.
 
 In the neutral configuration (every joint at 0, base at the origin, upright) a joint j on the
@@ -30,8 +32,9 @@ def _swapped(name):
 
 
 def structural_pairs(robot, tolerance=1e-3):
-    """Mirrored actuated joint pairs of `robot`: (left indices, right indices, signs), arrays of
-    shape (p,), indices into ``robot.joint_names``, left joints in joint order.
+    """Mirrored actuated joint pairs of `robot`: (left indices, right indices, signs).
+
+    Arrays of shape (p,), indices into ``robot.joint_names``, left joints in joint order.
 
     Args:
         tolerance: how far [fraction of the robot's height] an origin may be from the reflected

@@ -11,6 +11,8 @@ The controller makes one objective of every class here whose :attr:`Objective.na
 in config/wbc.yaml, in that file's order (:func:`make_objectives`); docs/design/objectives.md says
 how to add one.
 """
+from __future__ import annotations
+
 import importlib
 import pkgutil
 from dataclasses import dataclass
@@ -51,7 +53,7 @@ def term(name: str, A: np.ndarray | None, b: ArrayLike, weight: float | ArrayLik
     return Term(name, A, np.asarray(b, dtype=float), w, cols)
 
 
-REGISTRY = {}   # config/wbc.yaml section name -> Objective subclass
+REGISTRY: dict[str, type[Objective]] = {}   # config/wbc.yaml section name -> Objective subclass
 
 
 class Objective:
@@ -99,10 +101,10 @@ class Objective:
         weight: the objective's weight (scalar or per row), as in its config section.
     """
 
-    name = None
+    name: str | None = None
     uses_points = False
     kernel_slot = 'acceleration_rows'
-    weight = 1.0
+    weight: float | ArrayLike = 1.0
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -111,9 +113,11 @@ class Objective:
 
     @classmethod
     def from_config(cls, robot, section):
-        """The objective of config section `section` (a mapping) for `robot`, or None to leave
-        it out of the controller: an objective whose ``weight`` is zero everywhere adds nothing
-        to the QP (e.g. the symmetry objective, off by default)."""
+        """The objective of config section `section` (a mapping) for `robot`, or None.
+
+        None leaves it out of the controller: an objective whose ``weight`` is zero everywhere
+        adds nothing to the QP (e.g. the symmetry objective, off by default).
+        """
         objective = cls(**section)
         if not np.any(np.asarray(objective.weight) != 0):
             return None
@@ -124,11 +128,14 @@ class Objective:
         raise NotImplementedError(f'{type(self).__name__} does not define terms(ctx)')
 
     def acceleration_rows(self, ctx):
-        """(R, b, w): this tick's terms as rows R a = b on the accelerations, R shape (r, nv),
-        b (r,), w scalar or (r,) (r may be 0), for the compiled assembly's
-        ``'acceleration_rows'`` slot; None when a term is on other variables (or the identity).
+        """This tick's terms as rows R a = b on the accelerations, or None.
 
-        This default reads :meth:`terms`; an objective may compute the rows directly."""
+        Returns (R, b, w): R shape (r, nv), b (r,), w scalar or (r,) (r may be 0), for the
+        compiled assembly's ``'acceleration_rows'`` slot; None when a term is on other variables
+        (or the identity).
+
+        This default reads :meth:`terms`; an objective may compute the rows directly.
+        """
         terms = self.terms(ctx)
         if any(t.cols != ctx.vars.a or t.A is None for t in terms):
             return None
@@ -149,9 +156,11 @@ def objective_classes():
 
 
 def make_objectives(robot, config):
-    """The controller's objectives for `robot`: one per section of `config` (config/wbc.yaml
-    merged with the overrides) that names an objective class, in the config's order; those
-    whose :meth:`Objective.from_config` leaves them out are not made."""
+    """The controller's objectives for `robot`, one per section of `config` naming an objective class.
+
+    `config` is config/wbc.yaml merged with the overrides; the objectives come in the config's
+    order, and those whose :meth:`Objective.from_config` leaves them out are not made.
+    """
     classes = objective_classes()
     made = (classes[key].from_config(robot, section) for key, section in config.items()
             if key in classes)

@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from rotation_control._jit import njit
-from rotation_control.control.objectives import Objective, term
+from rotation_control.control.objectives import Objective, Term, term
 from rotation_control.model.mirror_joints import structural_pairs
 
 if TYPE_CHECKING:
@@ -46,11 +46,14 @@ if TYPE_CHECKING:
 MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) plane
 
 
-def mirror_pairs(robot):
-    """Mirrored joint pairs of `robot`: (left indices, right indices, signs), arrays of shape (p,),
-    from the model's structure, names only a hint (:func:`rotation_control.model.mirror_joints.
-    structural_pairs`: origins and axes reflected through the sagittal plane, mirror-symmetric
-    subtrees). The sign s makes theta_l = s theta_r the mirror image, s = -u_r . (M u_l)."""
+def mirror_pairs(robot: RobotModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Mirrored joint pairs of `robot`: (left indices, right indices, signs), arrays of shape (p,).
+
+    They come from the model's structure, names only a hint
+    (:func:`rotation_control.model.mirror_joints.structural_pairs`: origins and axes reflected
+    through the sagittal plane, mirror-symmetric subtrees). The sign s makes theta_l = s theta_r
+    the mirror image, s = -u_r . (M u_l).
+    """
     return structural_pairs(robot)
 
 
@@ -92,7 +95,7 @@ class SymmetryObjective(Objective):
     uses_points = False
     kernel_slot = 'acceleration_rows'
 
-    def __init__(self, kp, kd, weight):
+    def __init__(self, kp: float, kd: float, weight: float) -> None:
         self.kp, self.kd, self.weight = float(kp), float(kd), weight
         self._robot: RobotModel | None = None
         self._pairs: Any = None   # mirror_pairs(self._robot)
@@ -113,7 +116,7 @@ class SymmetryObjective(Objective):
         A, b = self.rows(ctx)
         return A, b, self.weight
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One term of the pairs' rows on a, none for a robot without mirrored pairs."""
         A, b = self.rows(ctx)
         if A.shape[0] == 0:

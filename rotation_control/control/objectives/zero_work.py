@@ -1,7 +1,8 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""Zero-work contact condition as a heavily weighted objective (Section V), and the small
-regularization weights that keep the QP strictly convex.
+"""Zero-work contact condition as a heavily weighted objective (Section V), and the QP's regularization.
+
+The small regularization weights keep the QP strictly convex.
 
 The post-half-step velocity of each contact point, v_{t+h} = J (v + h a) (after velocity
 integration, before position integration), is driven to zero with weight Wv = 1000.
@@ -9,15 +10,23 @@ integration, before position integration), is driven to zero with weight Wv = 10
 from __future__ import annotations
 
 from functools import lru_cache
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from rotation_control.control.objectives import Objective, Term, term
 
+if TYPE_CHECKING:
+    from rotation_control.control.wbc_problem import ControlContext
+
 
 def zero_work_weight(robot, section):
-    """W_v of the zero-work objective: ``weight`` as given, or ``normalised_weight`` x (m l)^2
-    with the robot's mass m [kg] and height l [m] (:attr:`RobotModel.height`), so one setting
-    weighs the contact velocities alike against the momentum and torque terms at any size."""
+    """W_v of the zero-work objective.
+
+    ``weight`` as given, or ``normalised_weight`` x (m l)^2 with the robot's mass m [kg] and height
+    l [m] (:attr:`RobotModel.height`), so one setting weighs the contact velocities alike against
+    the momentum and torque terms at any size.
+    """
     if 'weight' in section:
         return section['weight']
     return float(section['normalised_weight']) * (robot.mass * robot.height) ** 2
@@ -30,7 +39,7 @@ class ZeroWorkObjective(Objective):
     uses_points = True
     kernel_slot = 'zero_work'
 
-    def __init__(self, weight):
+    def __init__(self, weight: float) -> None:
         self.weight = weight
 
     @classmethod
@@ -38,7 +47,7 @@ class ZeroWorkObjective(Objective):
         """W_v from ``weight`` or ``normalised_weight`` (see :func:`zero_work_weight`)."""
         return cls(weight=zero_work_weight(robot, section))
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One term h J a = -J v over the contact points' rows, none without points."""
         if ctx.points.count == 0:
             return []
@@ -47,14 +56,16 @@ class ZeroWorkObjective(Objective):
 
 
 class RegularizationObjective(Objective):
-    """Small weights on a, tau and gamma so the QP is strictly convex (config/wbc.yaml's
-    ``regularization``)."""
+    """Small weights on a, tau and gamma so the QP is strictly convex.
+
+    The settings are config/wbc.yaml's ``regularization``.
+    """
 
     name = 'regularization'
     uses_points = False
     kernel_slot = 'regularization'
 
-    def __init__(self, weight_a, weight_tau, weight_gamma):
+    def __init__(self, weight_a: float, weight_tau: float, weight_gamma: float) -> None:
         self.weights = (weight_a, weight_tau, weight_gamma)
         self._w: dict[int, np.ndarray] = {}
 
@@ -63,7 +74,7 @@ class RegularizationObjective(Objective):
         """(w_a, w_tau, w_gamma)."""
         return self.weights
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One diagonal term (a, tau, gamma) = 0 over the contact-independent prefix of x."""
         vs = ctx.vars
         w = self._w.get(vs.n_fixed)
@@ -76,17 +87,20 @@ class RegularizationObjective(Objective):
 
 
 class ForceRegularizationObjective(Objective):
-    """A small weight on the contact forces lambda (strict convexity in every pass; config/wbc.yaml's
-    ``regularization_lambda``)."""
+    """A small weight on the contact forces lambda (strict convexity in every pass).
+
+    The setting is config/wbc.yaml's ``regularization_lambda``.
+    """
 
     name = 'regularization_lambda'
     uses_points = True
     kernel_slot = 'force_regularization'
+    weight: float   # a scalar (the kernel's slot takes one weight)
 
-    def __init__(self, weight):
+    def __init__(self, weight: float) -> None:
         self.weight = weight
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """One diagonal term lambda = 0, none without points."""
         if ctx.points.count == 0:
             return []
