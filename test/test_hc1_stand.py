@@ -5,13 +5,13 @@
 Thresholds are fractions of HC-1's size (height, weight), the same ones RC-1's stand test uses
 in absolute terms at its scale.
 """
-import numpy as np
 import pytest
 
 from rotation_control.behaviors import make_behavior
 from rotation_control.model import RobotModel
 from rotation_control.runner import Runner
 from rotation_control.sim import make_backend
+from support.standing import stand_and_check
 
 
 @pytest.fixture(scope='module')
@@ -28,22 +28,7 @@ def test_hc1_stands_20_s_at_60_hz(hc1, sim):
     height within 3 % and within 2 % of the height of where it started horizontally, and still at
     the end (CM speed below 1 % of the height per s).
     """
-    log = Runner(hc1, make_backend(sim, hc1, control_dt=1 / 60),
-                 make_behavior('stand', hc1, dt=1 / 60, sim=sim)).run(20.0)
-    assert len(log['t']) == 1200
-    feet = [hc1.contact_index(link) for link in hc1.feet.values()]
-    others = np.delete(np.linalg.norm(log['contact_forces'], axis=2), feet, axis=1)
-    assert others.max() == 0.0
-    assert log['qp_ok'].all()
-    assert (log['contact_active'][:, feet] == 1).all()
-    com = log['com']
-    assert com[:, 2].min() > 0.97 * com[0, 2]
-    assert np.abs(com[:, :2] - com[0, :2]).max() < 0.02 * hc1.height
-    speed = np.linalg.norm(log['L'][-60:], axis=1) / hc1.mass
-    assert speed.max() < 0.01 * hc1.height
-    # the feet carry the weight: mean vertical contact force within 2 % of m g over the last 5 s
-    support = log['contact_forces'][-300:, feet, 2].sum(axis=1).mean()
-    assert support == pytest.approx(hc1.mass * 9.81, rel=0.02)
+    stand_and_check(hc1, sim, [hc1.contact_index(link) for link in hc1.feet.values()])
 
 
 def test_hc1_with_the_papers_pose_damping_falls(hc1):

@@ -16,6 +16,7 @@ from rotation_control.behaviors import make_behavior
 from rotation_control.model import RobotModel
 from rotation_control.runner import Runner
 from rotation_control.sim import make_backend
+from support.standing import stand_and_check
 
 
 @pytest.fixture(scope='module')
@@ -54,27 +55,13 @@ def test_talos_stands_20_s_at_60_hz(talos, sim):
     leans back to a steady tilt (docs/bring_your_own_humanoid.md: the pose tracker's offset at
     config/wbc.yaml's gains), bounded here at 0.25 rad.
     """
-    log = Runner(talos, make_backend(sim, talos, control_dt=1 / 60),
-                 make_behavior('stand', talos, dt=1 / 60, sim=sim)).run(20.0)
-    assert len(log['t']) == 1200
-    feet = talos.foot_contacts
-    others = np.delete(np.linalg.norm(log['contact_forces'], axis=2), feet, axis=1)
-    assert others.max() == 0.0
-    assert log['qp_ok'].all()
-    assert (log['contact_active'][:, feet] == 1).all()
-    com = log['com']
-    assert com[:, 2].min() > 0.97 * com[0, 2]
-    assert np.abs(com[:, :2] - com[0, :2]).max() < 0.02 * talos.height
-    speed = np.linalg.norm(log['L'][-60:], axis=1) / talos.mass
-    assert speed.max() < 0.01 * talos.height
+    log = stand_and_check(talos, sim, talos.foot_contacts)
     assert max(base_tilt(q) for q in log['q']) < 0.25
     # no joint pinned at its effort limit, no tick-to-tick chatter (a pose-damping loop that
     # overshoots every tick alternates the rate's sign: the torso yaw at kd = 20/s reached
     # +-78 N·m and 4 rad/s per tick; config/robots/talos.yaml)
     assert (np.abs(log['tau']).max(axis=0) < 0.9 * talos.effort_limit).all()
     assert np.abs(np.diff(log['v'][-300:, 6:], axis=0)).mean(axis=0).max() < 0.2
-    support = log['contact_forces'][-300:, feet, 2].sum(axis=1).mean()
-    assert support == pytest.approx(talos.mass * 9.81, rel=0.02)
 
 
 def test_talos_at_the_global_pose_damping_chatters_in_the_lcp(talos):
