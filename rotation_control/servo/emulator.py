@@ -279,9 +279,11 @@ class ServoBus:
         blocks = [(s, s.read(a, n)) for s, (_, a, n) in zip(servos, requests)]
         length = 1 + sum(len(data) + 4 for _, (_, data) in blocks)
         wire = bytearray(HEADER + bytes([BROADCAST_ID, length & 0xFF, length >> 8, STATUS]))
+        crc, done = 0, 0      # the CRC of wire[:done], carried on instead of recomputed per servo
         for servo, (error, data) in blocks:
             wire += bytes([servo.status_error(error), servo.id]) + data
-            wire += le(crc16(wire), 2)
+            crc, done = crc16(wire[done:], crc), len(wire)
+            wire += le(crc, 2)
         return [Reply(servos[-1].id, bytes(wire), sum(self._delay(s) for s in servos),
                       tuple(s.id for s in servos))]
 
