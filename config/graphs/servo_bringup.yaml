@@ -16,7 +16,7 @@ arguments:
   orientation_source: {default: flat_foot, choices: [flat_foot, imu], description: 'base orientation: flat_foot (no IMU) | imu'}
   realtime_priority: {default: 50, min: 0, max: 99, description: 'bus loop SCHED_FIFO priority (0: off)'}
   stats_path: {default: '', kind: path, description: 'hardware tick statistics (JSON) written at exit'}
-  arm_ticks: {default: 60, min: 1, description: 'commands in time in a row before torques are written'}
+  arm_ticks: {default: 60, min: 1, description: 'ticks in a row with a command in time (from their reading or the one before) before torques are written'}
   stale_ticks: {default: 3, min: 1, description: 'ticks a command stays valid before the safe command'}
   composed: {default: true, description: 'estimator, supervisor, controller in one process'}
 
@@ -31,7 +31,7 @@ nodes:
     configure_attempts: 2    # bring-ups tried before configure fails
     control_rate: ${control_rate}         # Hz
     stale_ticks: ${stale_ticks}  # ticks a command stays valid before the safe command
-    arm_ticks: ${arm_ticks}  # commands in time in a row before the first is written
+    arm_ticks: ${arm_ticks}  # ticks in a row with a command in time before the first is written
     safe_damping: 0.5        # N·m·s/rad
     realtime_priority: ${realtime_priority}  # SCHED_FIFO for the bus loop (CAP_SYS_NICE or rtprio)
     stats_path: ${stats_path}

@@ -11,11 +11,14 @@ time without one it logs a warning, applies the safe command (joint damping), re
 ``/diagnostics`` and steps. Before the first command ever it re-publishes the current tick instead
 (the graph is still connecting). Free-running (hardware, or ``lockstep: false``): a fixed-rate loop
 with deadline accounting; each tick applies the newest valid command if it is at most
-``stale_ticks - 1`` ticks old, else the safe command. On the servo bus a tick only reads
-(arming) until ``arm_ticks`` commands in a row came in time (each for the reading just before):
-the servos keep what torque-on left them (goal current 0, or goal position = present position),
-so the first command written is the controller's for the present pose, from a pipeline that has
-shown it keeps up. Malformed commands are rejected and counted
+``stale_ticks - 1`` ticks old, else the safe command. On the servo bus a tick reads the joints,
+publishes them, and waits until ``write_at`` of its period for the command computed from that
+reading; it writes that one, or if it came too late the newest valid one (a read-to-write latency
+of the pipeline's own instead of a whole period). A tick only reads (arming) until ``arm_ticks``
+ticks in a row had a command in time (computed from their reading or the one before): the servos
+keep what torque-on left them (goal current 0, or goal position = present position), so the first
+command written is the controller's for the present pose, from a pipeline that has shown it keeps
+up. Malformed commands are rejected and counted
 (see :mod:`rotation_control.nodes.command_checks`), never applied.
 
 Servos in current-based position mode get the command's position and velocity targets with the
@@ -66,6 +69,8 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
         self.source = 'none'
         self.gains = None     # (kp [N m/rad], kd [N m s/rad]) from /joint_command_gains
         self._lock = threading.Lock()
+        self._command_arrived = threading.Condition(self._lock)   # the bus tick waits on it
+        self._latest = None
         self._thread = None
         self._timeout_timer = self._diag_timer = self._start_timer = None
         self._created = time.monotonic()
@@ -272,6 +277,7 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
         else:
             with self._lock:
                 self._latest = cmd
+                self._command_arrived.notify_all()
 
     def _on_gains(self, msg):
         try:

@@ -12,8 +12,10 @@ PARAMETERS = {  # name: (default, description with units)
     'lockstep': (True, 'simulation only: step when the command for the tick has arrived'),
     'command_timeout': (0.25, 'lockstep: wall time to wait for a command [s]'),
     'stale_ticks': (3, 'free-running: a command is used for at most this many ticks'),
-    'arm_ticks': (1, 'servo bus: commands in time (for the last reading) in a row before the '
-                     'first is written'),
+    'arm_ticks': (1, 'servo bus: ticks in a row with a command in time (from their reading or '
+                     'the one before) before the first is written'),
+    'write_at': (0.8, 'servo bus: a tick waits for the command computed from its reading until '
+                      'this fraction of its period, then writes the newest valid one'),
     'safe_damping': (0.5, 'safe command tau = -d q_dot, d [N m s/rad]'),
     'publish_ground_truth': (True, 'simulation: publish /ground_truth/odom and contacts'),
     'publish_robot_description': (True, "latch the URDF on /robot_description (off where a "
@@ -49,6 +51,8 @@ def check_parameter(name, value):
         return f'realtime_priority must be within 0..99, got {value}'
     if name in ('arm_ticks', 'configure_attempts') and value < 1:
         return f'{name} must be >= 1, got {value}'
+    if name == 'write_at' and not 0.0 <= value <= 1.0:
+        return f'write_at must be within 0..1 (a fraction of the period), got {value}'
     if name == 'stale_ticks' and value < 1:
         return f'stale_ticks must be >= 1, got {value}'
     if name == 'operating_mode' and value not in ('', 'current', 'current_based_position'):

@@ -93,8 +93,8 @@ class SimPlant:
 class ServoPlant:
     """The servo bus through :class:`rotation_control.servo.driver.ServoDriver`.
 
-    One ``tick(tau, position)`` reads the joints and writes the command (the driver's order);
-    readings are mapped to the robot's joint order by name.
+    A tick reads the joints (:meth:`read`), then writes the command (:meth:`write`), both in the
+    robot's joint order (mapped to the driver's by name); :meth:`tick` does both at once.
     """
 
     simulated = False
@@ -120,10 +120,20 @@ class ServoPlant:
             self.driver.deactivate()
 
     def tick(self, tau, position=None, velocity=None, gains=None):
-        """Read, then write torques and, for position loops.
+        """Read, then write torques and, for position loops, targets (see :meth:`write`)."""
+        result = self.read()
+        return self.write(tau, position, velocity, gains) if result.reason == 'pending' else result
+
+    def read(self):
+        """Read the joints (the driver's read); :meth:`reading` has them. Returns TickResult."""
+        self.last = self.driver.read()
+        return self.last
+
+    def write(self, tau, position=None, velocity=None, gains=None):
+        """Write torques and, for position loops, targets after :meth:`read`.
 
         Targets [rad, rad/s] with `gains` (kp [N m/rad], kd [N m s/rad]), all in the robot's order;
-        returns TickResult.
+        `tau` None writes nothing. Returns TickResult.
         """
         from rotation_control.servo.command_encoding import Command
 
@@ -133,9 +143,7 @@ class ServoPlant:
         kp, kd = (None, None) if gains is None else gains
         cmd = None if tau is None else Command(tau=bus(tau), q=bus(position), v=bus(velocity),
                                                kp=bus(kp), kd=bus(kd))
-        result = self.driver.tick(cmd)
-        self.last = result
-        return result
+        return self.driver.write(cmd)
 
     def reading(self):
         """The last reading in the robot's order, or None when the bus failed."""

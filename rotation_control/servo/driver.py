@@ -65,7 +65,8 @@ class TickResult:
     """Outcome of one tick.
 
     The reading (None if the bus failed), whether the command was written, and why not (`reason`: a
-    CommandError reason, 'safe_state', 'bus' or 'no_command').
+    CommandError reason, 'safe_state', 'bus', 'no_command' or 'no_reading'; 'pending' after a
+    :meth:`ServoDriver.read` that a write may follow).
     """
 
     reading: JointReading
@@ -107,6 +108,7 @@ class ServoDriver(BringUp, DriverStatus):
         self._was_active = False
         self._gains_written = None    # (kp, kd) last written to the Position P/D Gains
         self._recent = collections.deque()   # (clock time, 'failed_tick' | 'rejected' | 'retry')
+        self._pending_ticks = None    # {id: present ticks} of a read() not yet followed by write()
 
     # ----- lifecycle -------------------------------------------------------------------------
     def configure(self):
@@ -156,12 +158,22 @@ class ServoDriver(BringUp, DriverStatus):
 
     # ----- per tick --------------------------------------------------------------------------
     def tick(self, command=None):
-        """One control period.
+        """One control period: :meth:`read`, then :meth:`write` `command`.
 
-        Read the joints, check hardware errors now and then, write `command` (a Command, or None to
-        only read). Never raises on bus faults.
+        `command`: a Command, or None to only read. Never raises on bus faults.
+        """
+        result = self.read()
+        return self.write(command) if result.reason == 'pending' else result
+
+    def read(self):
+        """The first half of a tick: read the joints, check hardware errors now and then.
+
+        Returns a TickResult: the reading with reason 'pending' (a :meth:`write` may follow, with
+        the command computed for this reading), the reading with 'safe_state' (nothing is written
+        in the safe state), or reading None when the bus failed. Never raises on bus faults.
         """
         self._require(State.ACTIVE, State.SAFE, action='tick')
+        self._pending_ticks = None
         self._ticks += 1
         self.counters['ticks'] += 1
         if self.bus is None and not self._reconnect():
@@ -177,6 +189,18 @@ class ServoDriver(BringUp, DriverStatus):
         if self.state == State.SAFE:
             self._recover()
             return TickResult(self.reading, False, 'safe_state')
+        self._pending_ticks = ticks
+        return TickResult(self.reading, False, 'pending')
+
+    def write(self, command):
+        """The second half of a tick: write `command` (or nothing for None) after :meth:`read`.
+
+        Position goals are encoded against the angles that read found. Without a pending read (it
+        failed, the safe state) nothing is written: reason 'no_reading'.
+        """
+        ticks, self._pending_ticks = self._pending_ticks, None
+        if ticks is None:
+            return TickResult(self.reading, False, 'no_reading')
         return self._write_command(command, ticks)
 
     def _read_state(self):
