@@ -1,7 +1,6 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
 """The real dynamixel-sdk talking Protocol 2.0 to the emulator over a pseudo-terminal."""
-import statistics
 import time
 
 import dynamixel_sdk as sdk
@@ -222,21 +221,27 @@ def test_return_delay_holds_the_replies(fresh):
     for servo_id in IDS:
         group.addParam(servo_id)
 
-    def median_read():
+    def quickest_read():
         times = []
         for _ in range(10):
             t0 = time.perf_counter()
             assert group.txRxPacket() == sdk.COMM_SUCCESS
             times.append(time.perf_counter() - t0)
-        return statistics.median(times)
+        return min(times)
 
-    slow = median_read()
+    delays = len(IDS) * 500e-6     # each servo replies 500 µs after the one before it
+    slow = quickest_read()
     zero = sdk.GroupSyncWrite(port, ph, 9, 1)
     for servo_id in IDS:
         zero.addParam(servo_id, [0])
     assert zero.txPacket() == sdk.COMM_SUCCESS
-    fast = median_read()
-    assert slow - fast > 0.5 * len(IDS) * 500e-6
+    fast = quickest_read()
+    print(f'quickest Sync Read of {len(IDS)}: {slow * 1e3:.2f} ms with Return Delay Time 250, '
+          f'{fast * 1e3:.2f} ms with 0')
+    # A load can only lengthen a read: never quicker than the delays (which the emulator waits
+    # out from the request's arrival), and without them one of ten reads is quicker than that.
+    assert slow >= delays
+    assert fast < delays
     port.closePort()
 
 

@@ -9,7 +9,10 @@ import sys
 
 from support.graph import log_text, wait_for
 
-RATE = 60.0        # Hz: the QP pipeline keeps up free-running on a loaded 2-core machine
+# Hz: the emulated bus (MuJoCo in Python, every substep) and the graph share 2 cores; at 60 Hz,
+# on a VM with 30 % steal time, current-based position mode missed 36 % of the loop's deadlines
+# and mostly wrote commands one tick old; at 40 Hz 0.5 % (RC-1 on a real bus runs the default 60)
+RATE = 40.0
 REPLY_TIMEOUT = 0.05   # s, the driver's reply timeout against the emulator
 
 
