@@ -34,6 +34,9 @@ def add_arguments(parser):
     parser.add_argument('--config', default='servos.yaml', help='servo config')
     parser.add_argument('--physics', choices=['static', 'mujoco'], default='mujoco',
                         help="the emulator's physics (static: the pty path alone)")
+    parser.add_argument('--realtime-priority', type=int, default=0, metavar='N',
+                        help='SCHED_FIFO priority of the reader, and N + 10 of the emulator '
+                             '(as the servo_bringup graph and the servos); 0: normal')
 
 
 def _load():
@@ -49,10 +52,13 @@ def run(args):
     from rotation_control.servo.config import load_bus_config
     from rotation_control.servo.control_table import CURRENT_WRITE_BLOCK, READ_BLOCK
     from rotation_control.servo.protocol import le
+    from rotation_control.realtime_priority import set_fifo
     from rotation_control.validation import number
     seconds = number(args.seconds, '--seconds', above=0.0, unit='s')
     hogs = number(args.hog, '--hog', integer=True, minimum=0, maximum=64)
     rate = number(args.rate, '--rate', above=0.0, maximum=1000.0, unit='Hz')
+    priority = number(args.realtime_priority, '--realtime-priority', integer=True, minimum=0,
+                      maximum=89)
     config = load_bus_config(args.config)
     ids = [j.id for j in config.joints]
     procs = []
@@ -60,7 +66,8 @@ def run(args):
         link = Path(tmp) / 'ttyLAT'
         emulator = subprocess.Popen(
             [sys.executable, '-m', 'rotation_control.cli', 'servo-emulator', '--link', str(link),
-             '--physics', args.physics, '--control-dt', repr(1.0 / rate), '--config', args.config],
+             '--physics', args.physics, '--control-dt', repr(1.0 / rate), '--config', args.config,
+             '--realtime-priority', str(priority + 10 if priority else 0)],
             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         procs.append(emulator)
         try:
@@ -69,6 +76,9 @@ def run(args):
                     break
             procs += [subprocess.Popen([sys.executable, '-c', 'while True: pass'])
                       for _ in range(hogs)]
+            problem = set_fifo(priority)
+            if problem:
+                raise RuntimeError(f'bus_latency: the reader {problem}')
             bus = BusIO(str(link), config.baudrate, timeout_ms=args.timeout * 1e3)
             address, length = READ_BLOCK
             goal = {i: le(0, 2) for i in ids}
@@ -93,6 +103,7 @@ def run(args):
                 proc.wait()
     ms = np.asarray(latencies) * 1e3
     figures = {'reads': len(ms), 'failed_reads_at_timeout': failures, 'hogs': hogs,
+               'realtime_priority': priority,
                'physics': args.physics, 'load_average_1min': _load(),
                'rate_hz': rate, 'timeout_used_ms': args.timeout * 1e3,
                'latency_ms': {'median': float(np.median(ms)), 'p99': float(np.percentile(ms, 99)),

@@ -59,6 +59,9 @@ def register(sub):
                         help='inject the faults this long after start (default: 0)')
     parser.add_argument('--pace', action='store_true',
                         help='hold replies for the wire time at the line baud rate')
+    parser.add_argument('--realtime-priority', type=int, default=0, metavar='N',
+                        help='serve at SCHED_FIFO priority N (1-99), as servos whose own '
+                             'microcontrollers no host load slows; 0 (default): normal')
     parser.add_argument('--firmware', type=int, default=None, help='firmware version to report')
     parser.add_argument('--duration', type=float, default=None,
                         help='stop after this many seconds (default: until Ctrl-C)')
@@ -103,6 +106,8 @@ def check_arguments(args):
                               unit='s')
     if args.duration is not None:
         args.duration = number(args.duration, '--duration', above=0.0, unit='s')
+    args.realtime_priority = number(args.realtime_priority, '--realtime-priority', integer=True,
+                                    minimum=0, maximum=99)
     if args.firmware is not None:
         args.firmware = number(args.firmware, '--firmware', integer=True, minimum=0, maximum=255)
     existing_folder(args.link, '--link')
@@ -142,10 +147,19 @@ def run(args):
             raise ConfigError('--stats needs a simulator: --physics mujoco or lcp')
         bus.physics = RecordingPhysics(physics, args.stats, lambda: sum(
             s.get('torque_enable') for s in bus.servos.values()))
-    with PtyLink(bus, args.link, pace=args.pace) as link:
+    # every thread of the process, not only the serving one: a thread at normal priority that a
+    # load preempts while it holds the GIL would stall the serving thread as long
+    from rotation_control.realtime_priority import set_fifo
+    problem = set_fifo(args.realtime_priority)
+    if problem:
+        print(f'servo-emulator: {problem}', flush=True)
+    with PtyLink(bus, args.link, pace=args.pace,
+                 realtime_priority=0 if problem else args.realtime_priority) as link:
+        fifo = f', SCHED_FIFO {args.realtime_priority}' if args.realtime_priority and not problem \
+            else ''
         print(f'servo-emulator: {len(bus.servos)} servos (IDs {min(bus.servos)}-'
               f'{max(bus.servos)}) at {config.baudrate} bit/s on {link.path}, physics '
-              f'{args.physics}; Ctrl-C to stop', flush=True)
+              f'{args.physics}{fifo}; Ctrl-C to stop', flush=True)
         try:
             _serve(args, faults, bus, link)
         except KeyboardInterrupt:   # Ctrl-C is how it is meant to stop

@@ -51,16 +51,12 @@ class FreeRunningLoop:
 
     def _set_realtime(self, priority):
         """Run the calling thread (the loop) under SCHED_FIFO at `priority`, if allowed."""
-        if priority <= 0:
-            return
-        import os
-        try:
-            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(int(priority)))
+        from rotation_control.realtime_priority import set_fifo
+        problem = set_fifo(priority)
+        if problem:
+            self.get_logger().warning(f'control loop: {problem}')
+        elif priority > 0:
             self.get_logger().info(f'control loop at SCHED_FIFO priority {priority}')
-        except (AttributeError, PermissionError, OSError) as exc:
-            self.get_logger().warning(f'cannot run the loop at SCHED_FIFO {priority} ({exc}); '
-                                      'deadlines may be missed under load (needs CAP_SYS_NICE '
-                                      'or an rtprio limit)')
 
     def _free_tick(self, period, slot):
         if self.plant.simulated:

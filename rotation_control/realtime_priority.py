@@ -1,0 +1,27 @@
+# Copyright 2026 rotation_control developers
+# SPDX-License-Identifier: BSD-3-Clause
+"""SCHED_FIFO for the threads that keep time: the servo bus loop, and the emulated servos.
+
+Not in the paper. A control loop on a shared computer keeps its deadlines only if other work
+cannot preempt it; on Linux that is a real-time scheduling class (``SCHED_FIFO``), as ros2_control
+runs its loop. The emulator's serving thread stands for the servos' own microcontrollers, which
+no load on the host can slow: at ``SCHED_FIFO`` it answers within its processing time under a CPU
+hog instead of whenever the scheduler lets it (``rotation-control bench bus_latency``).
+"""
+import os
+
+
+def set_fifo(priority: int) -> str:
+    """Run the calling thread under SCHED_FIFO at `priority` (1..99); 0 leaves it as it is.
+
+    Returns '' on success (or for 0), else why it was refused (needs CAP_SYS_NICE or an rtprio
+    limit); the caller logs that and runs on at normal priority.
+    """
+    if priority <= 0:
+        return ''
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(int(priority)))
+    except (AttributeError, PermissionError, OSError) as exc:
+        return (f'cannot run at SCHED_FIFO priority {priority} ({exc}); deadlines may be missed '
+                'under load (needs CAP_SYS_NICE or an rtprio limit)')
+    return ''
