@@ -125,7 +125,7 @@ def _run_graph(assignments, duration, startup_timeout, domain, only=None, probe=
     specs = Graph.load('sim_roll').resolve({**assignments, 'stats_path': str(stats)})
     if only is not None:
         specs = [s for s in specs if s.name in only]
-    launcher = Launcher(specs, env=env, log=lines.append, output=_Lines(lines))
+    launcher = Launcher(specs, env=env, log=lines.append, output=LineSink(lines))
     launcher.start()
     try:
         deadline = time.monotonic() + startup_timeout
@@ -163,17 +163,18 @@ def _cpu_seconds(launcher):
     return out
 
 
-class _Lines:
+class LineSink:
     """File-like sink collecting the children's output lines."""
 
     def __init__(self, lines):
         self.lines = lines
 
     def write(self, text):
+        """Keep each non-empty line written."""
         self.lines.extend(t for t in text.splitlines() if t)
 
     def flush(self):
-        pass
+        """Nothing buffered."""
 
 
 def _lockstep_figures(stats, rate=60.0):

@@ -68,7 +68,9 @@ class HardwareReporting:
         if not path:
             return
         figures = self.figures()
-        figures.pop('driver', None)
+        driver = figures.pop('driver', None)
+        if driver is not None:      # the bus errors, retries and safe states counted since start
+            figures['driver_counters'] = json.loads(driver).get('counters', {})
         if self.latency:
             figures['pipeline_latency_ms'] = [round(x * 1e3, 4) for x in self.latency]
         if self.step_walls:
