@@ -120,32 +120,20 @@ def test_ros_interfaces_lists_every_graph_argument(graph):
             assert shown == (default or "''"), name
 
 
-def _subparser(parser, name):
-    import argparse
-    for action in parser._actions:
-        if isinstance(action, argparse._SubParsersAction):
-            return action.choices[name]
-    raise KeyError(name)
-
-
 def test_readme_commands_use_only_options_the_cli_has():
     """The README's command lines name only options their parsers have.
 
     Every `rotation-control SUBCOMMAND ... --option` line of the README's code blocks names an
-    option that subcommand's parser has (for `bench NAME`, that benchmark's, or any of them).
+    option that subcommand's parser has (for `bench NAME`, that benchmark's, or any of them;
+    test/support/cli_lines.py, which docs/measurements' test shares).
     """
     from rotation_control.cli import build_parser
+    from support.cli_lines import unknown_options
     parser = build_parser()
     text = (ROOT / 'README.md').read_text()
     lines = [ln.split('#')[0] for block in re.findall(r'^```bash\n(.*?)^```', text, re.S | re.M)
              for ln in block.splitlines() if ln.startswith('rotation-control ')]
     assert len(lines) >= 8
     for line in lines:
-        words = line.split()
-        sub = _subparser(parser, words[1])
-        options = set(sub._option_string_actions)
-        if words[1] == 'bench':
-            names = _subparser(sub, 'wbc')._actions   # any benchmark: the shared options
-            options = {o for a in names for o in a.option_strings}
-        used = set(re.findall(r'(--[a-z][a-z-]*)', line))
-        assert used <= options, (line, used - options)
+        unknown = unknown_options(parser, line.split()[1:])
+        assert not unknown, (line, unknown)
