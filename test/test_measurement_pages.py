@@ -6,12 +6,13 @@ Each page names at least one `rotation-control` command that reproduces its figu
 command line parses with the real CLI parser (:func:`rotation_control.cli.build_parser`; launch
 arguments and perturbation specs as the commands check them before they run; a spec's link and
 joint names against RC-1 only, the robot of the repository), each page has a
-date line and a commit, and a page written by ``bench NAME --write-docs`` is exactly what
+date line and a commit that this repository has, and a page written by ``bench NAME --write-docs`` is exactly what
 :mod:`rotation_control.benchmarks.measurements_writer` renders from the figures on it (no hand
 edits, no drift from the writer's format).
 """
 import json
 import re
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -102,6 +103,21 @@ def test_every_page_has_a_date_and_a_commit(page):
     text = head(page.read_text())
     assert DATE.search(text), f'{page.name}: no date (YYYY-MM-DD) before its first section'
     assert COMMIT.search(text), f'{page.name}: no `commit` (7-40 hex digits) before its first section'
+
+
+def _git(*args):
+    return subprocess.run(['git', '-C', str(ROOT), *args], capture_output=True, text=True,
+                          timeout=30)
+
+
+@pytest.mark.parametrize('page', PAGES, ids=IDS)
+def test_the_commits_a_page_names_exist(page):
+    """Every `commit` a page's head names is a commit of this repository (no typo, not rebased away)."""
+    if _git('rev-parse', '--is-shallow-repository').stdout.strip() != 'false':
+        pytest.skip('a shallow or no git checkout: older commits cannot be looked up here')
+    missing = [sha for sha in re.findall(r'`([0-9a-f]{7,40})`', head(page.read_text()))
+               if _git('cat-file', '-e', f'{sha}^{{commit}}').returncode != 0]
+    assert missing == [], f'{page.name} names commits this repository does not have'
 
 
 def parse_written_page(text):
