@@ -5,10 +5,10 @@
 Each page names at least one `rotation-control` command that reproduces its figures, every such
 command line parses with the real CLI parser (:func:`rotation_control.cli.build_parser`; launch
 arguments and perturbation specs as the commands check them before they run; a spec's link and
-joint names against RC-1 only, the robot of the repository), each page has a
-date line and a commit that this repository has, and a page written by ``bench NAME --write-docs`` is exactly what
-:mod:`rotation_control.benchmarks.measurements_writer` renders from the figures on it (no hand
-edits, no drift from the writer's format).
+joint names against RC-1 only, the robot of the repository), each page has a date line and a
+commit that this repository has, and a page written by ``bench NAME --write-docs`` is exactly
+what :mod:`rotation_control.benchmarks.measurements_writer` renders from the figures on it (no
+hand edits, no drift from the writer's format).
 """
 import json
 import re
