@@ -6,8 +6,9 @@ What the driver's reply timeout (``driver.timeout`` of the servo config) must co
 from sending a tick's (Fast) Sync Read of present current, velocity and position to the last byte
 of its reply, through ``rotation-control servo-emulator --physics mujoco`` on a pty, at the
 driver's tick pattern (read, then a Sync Write of the goal currents, which steps MuJoCo one
-control period, at ``--rate``). ``--hog N`` starts N busy-looping processes for the duration, as
-other work on a shared machine would. The reply timeout used here is long (``--timeout``, 1 s)
+control period, at ``--rate``), with the servos' Return Delay Time 0 as the bring-up sets it.
+``--hog N`` starts N busy-looping processes for the duration, as other work on a shared machine
+would. The reply timeout used here is long (``--timeout``, 1 s)
 so that every reply is timed, not cut off; the figures are the latency distribution and the
 replies that a given timeout would have missed.
 """
@@ -50,7 +51,7 @@ def run(args):
     """Measure; return the distribution [ms] and the misses at each threshold."""
     from rotation_control.servo.bus_io import BusIO, TransferError
     from rotation_control.servo.config import load_bus_config
-    from rotation_control.servo.control_table import CURRENT_WRITE_BLOCK, READ_BLOCK
+    from rotation_control.servo.control_table import CURRENT_WRITE_BLOCK, READ_BLOCK, block
     from rotation_control.servo.protocol import le
     from rotation_control.realtime_priority import set_fifo
     from rotation_control.validation import number
@@ -80,6 +81,9 @@ def run(args):
             if problem:
                 raise RuntimeError(f'bus_latency: the reader {problem}')
             bus = BusIO(str(link), config.baudrate, timeout_ms=args.timeout * 1e3)
+            # as the bring-up configures the servos: no Return Delay Time (its factory 500 us
+            # per servo would be 10.5 ms of every 21-servo reply)
+            bus.sync_write(*block('return_delay_time'), {i: le(0, 1) for i in ids})
             address, length = READ_BLOCK
             goal = {i: le(0, 2) for i in ids}
             latencies, failures = [], 0
