@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
+from numpy.typing import ArrayLike
 
 from rotation_control._jit import njit
 
@@ -45,7 +46,7 @@ class CentroidalState:
     mass: float
 
 
-def _frozen(a):
+def _frozen(a: ArrayLike) -> np.ndarray:
     a = np.array(a, dtype=float)
     a.setflags(write=False)
     return a

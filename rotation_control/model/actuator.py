@@ -45,7 +45,7 @@ step). No joint names here: they come from the robot config.
 """
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -117,7 +117,8 @@ class IdealActuator:
     kind = 'ideal'
 
 
-def _bounds(peak, slope, cap, vcut, omega):
+def _bounds(peak: float | np.ndarray, slope: float | np.ndarray, cap: float | np.ndarray,
+            vcut: float | np.ndarray, omega: float | np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     upper = np.minimum(peak - slope * omega, cap)
     lower = np.maximum(-peak - slope * omega, -cap)
     upper = np.where(omega >= vcut, np.minimum(upper, 0.0), upper)
@@ -227,7 +228,7 @@ class ActuatorSet:
         return out
 
 
-def build_actuators(config: dict, joint_names: Sequence[str], effort: np.ndarray,
+def build_actuators(config: Mapping[str, Any], joint_names: Sequence[str], effort: np.ndarray,
                     velocity_limit: np.ndarray, servo_facts: dict[str, dict], damping: np.ndarray,
                     where: str = '<config>') -> ActuatorSet:
     """The :class:`ActuatorSet` of a robot from its config's ``actuators:`` section.

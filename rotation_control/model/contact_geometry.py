@@ -17,9 +17,11 @@ point of the robot) collides with the ground:
   MuJoCo collides the same hull).
 """
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import pinocchio as pin
+from numpy.typing import ArrayLike
 
 KINDS = ('sphere', 'capsule', 'box', 'cylinder', 'mesh')
 CYLINDER_RIM = 12    # points on each rim circle of a cylinder
@@ -28,7 +30,7 @@ _DIRECTIONS = np.array([[x, y, z] for x in (-1, 0, 1) for y in (-1, 0, 1) for z 
                         if (x, y, z) != (0, 0, 0)], dtype=float)
 
 
-def support_points(vertices):
+def support_points(vertices: ArrayLike) -> np.ndarray:
     """Support points of a point cloud's convex hull in the 26 cube directions, shape (m, 3).
 
     m <= 26 (duplicates removed, first-seen order).
@@ -39,7 +41,7 @@ def support_points(vertices):
     return vertices[picks[np.sort(first)]]
 
 
-def shape_points(shape):
+def shape_points(shape: Any) -> tuple[str, np.ndarray, np.ndarray, float] | None:
     """(kind, size, points (m, 3), radius [m]) of a coal collision shape.
 
     None when the shape is none of :data:`KINDS`. `size`: radius (1,), half extents (3,),
@@ -69,7 +71,7 @@ def shape_points(shape):
     return 'mesh', half, points, 0.0
 
 
-def _mesh_vertices(shape):
+def _mesh_vertices(shape: Any) -> np.ndarray | None:
     """Vertices (n, 3) of a coal mesh (BVH model or convex), scale applied; None otherwise."""
     for attribute in ('vertices', 'points'):
         getter = getattr(shape, attribute, None)
@@ -114,7 +116,7 @@ class ContactGeometry:
     radius: float = None  # type: ignore[assignment]  # None: from kind and size (__post_init__)
     controlled: bool = True
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         if self.points is None:   # sphere or box given by kind and size alone
             pts = np.zeros((1, 3)) if self.kind == 'sphere' else _SIGNS * self.size
             object.__setattr__(self, 'points', pts)

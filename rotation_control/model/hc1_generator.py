@@ -34,6 +34,8 @@ Run ``rotation-control generate-hc1 [--height M] [--mass KG] [--out PATH]``; the
 urdf/hc1.urdf is the output for the defaults (test/test_hc1_model.py checks it is).
 """
 import math
+from collections.abc import Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -44,17 +46,20 @@ DEFAULT_MASS = 70.0     # kg
 BODY_DATA = 'hc1_body.yaml'
 LINK_FRACTION = 0.005   # mass of each link inside a multi-DOF joint, fraction of its segment's
 
+Body = dict[str, Any]   # the parsed config/hc1_body.yaml
+Shape = tuple[str, Iterable[float], Any, str]   # (kind, xyz, size, collision name)
 
-def body_data(name=BODY_DATA):
+
+def body_data(name: str = BODY_DATA) -> Body:
     """The parsed config/hc1_body.yaml."""
     return load_yaml(name)[0]
 
 
-def _deg(x):
+def _deg(x: float | str) -> float:
     return math.radians(float(x))
 
 
-def joint_ranges(body):
+def joint_ranges(body: Body) -> dict[str, tuple[float, float]]:
     """Joint name suffix -> (lower, upper) [rad] of the LEFT side (and the midline joints)."""
     r = body['aaos_ranges_deg']
     cerv, tl, sh, el, wr, hip, kn, an = (r[k] for k in (
@@ -90,7 +95,7 @@ AXES = {'pitch': (0, 1, 0), 'roll': (1, 0, 0), 'yaw': (0, 0, 1), 'elbow': (0, 1,
         'knee': (0, 1, 0), 'flex': (1, 0, 0), 'dev': (0, 1, 0)}
 
 
-def joint_limit(body, name):
+def joint_limit(body: Body, name: str) -> tuple[float, float]:
     """(lower, upper) [rad] of joint `name` (with its ``l_``/``r_`` prefix), as cited."""
     side, base = (name[0], name[2:]) if name[:2] in ('l_', 'r_') else ('', name)
     lower, upper = joint_ranges(body)[base]
@@ -99,7 +104,7 @@ def joint_limit(body, name):
     return lower, upper
 
 
-def joint_effort(body, name):
+def joint_effort(body: Body, name: str) -> float:
     """Torque limit [N m] of joint `name` (DeepMimic's humanoid3d, config/hc1_body.yaml)."""
     base = name[2:] if name[:2] in ('l_', 'r_') else name
     return float(body['torque_limits_nm'][TORQUE_GROUP[base.split('_')[0]]])
@@ -108,19 +113,21 @@ def joint_effort(body, name):
 class _Writer:
     """Accumulates URDF links and joints."""
 
-    def __init__(self, body, height, mass):
+    def __init__(self, body: Body, height: float, mass: float) -> None:
         self.body, self.H, self.M = body, height, mass
-        self.parts = []
-        self.links = {}   # link -> segment name (for the tests' mass check)
+        self.parts: list[str] = []
+        self.links: dict[str, str] = {}   # link -> segment name (for the tests' mass check)
 
-    def inertial(self, mass, com, diag):
+    def inertial(self, mass: float, com: Iterable[float], diag: Sequence[float]) -> str:
         ixx, iyy, izz = diag
         return (f'    <inertial>\n      <origin xyz="{_v(com)}" rpy="0 0 0"/>\n'
                 f'      <mass value="{mass:.6g}"/>\n'
                 f'      <inertia ixx="{ixx:.6g}" ixy="0" ixz="0" iyy="{iyy:.6g}" iyz="0" '
                 f'izz="{izz:.6g}"/>\n    </inertial>\n')
 
-    def link(self, name, segment, mass, com, diag, shapes=(), visuals=()):
+    def link(self, name: str, segment: str, mass: float, com: Iterable[float], diag: Sequence[float],
+             shapes: Sequence[Shape] = (), visuals: Sequence[tuple[str, Iterable[float], Any]] = ()
+             ) -> None:
         self.links[name] = segment
         text = f'  <link name="{name}">\n' + self.inertial(mass, com, diag)
         for kind, xyz, size, cname in shapes:
@@ -134,7 +141,7 @@ class _Writer:
                      f'      <geometry>{_geometry(kind, size)}</geometry>\n    </visual>\n')
         self.parts.append(text + '  </link>\n')
 
-    def joint(self, name, parent, child, xyz, axis):
+    def joint(self, name: str, parent: str, child: str, xyz: Iterable[float], axis: Iterable[float]) -> None:
         lower, upper = joint_limit(self.body, name)
         self.parts.append(
             f'  <joint name="{name}" type="revolute">\n'
@@ -145,7 +152,8 @@ class _Writer:
             f'velocity="{float(self.body["velocity_limit"]):g}"/>\n'
             f'    <dynamics damping="0" friction="0"/>\n  </joint>\n')
 
-    def chain(self, parent, prefix, dofs, xyz, child, segment, segment_mass):
+    def chain(self, parent: str, prefix: str, dofs: Sequence[str | None], xyz: Iterable[float],
+              child: str, segment: str, segment_mass: float) -> float:
         """Joints `prefix_dof` for each dof in order from `parent` to `child`.
 
         At `xyz` in the parent; returns the mass the intermediate links took from `segment`.
@@ -164,7 +172,7 @@ class _Writer:
         return taken
 
 
-def _geometry(kind, size):
+def _geometry(kind: str, size: Any) -> str:
     if kind == 'sphere':
         return f'<sphere radius="{size:.6g}"/>'
     if kind == 'cylinder':
@@ -172,11 +180,12 @@ def _geometry(kind, size):
     return f'<box size="{_v(2 * np.asarray(size))}"/>'
 
 
-def _v(x):
+def _v(x: Iterable[float]) -> str:
     return ' '.join(f'{float(c):.6g}' if abs(float(c)) > 1e-12 else '0' for c in x)
 
 
-def segment_properties(body, height, mass):
+def segment_properties(body: Body, height: float, mass: float
+                       ) -> tuple[dict[str, dict[str, Any]], float]:
     """Per de Leva segment.
 
     Length [m], mass [kg], CM fraction, radii of gyration [m] (sag, trans, long), with lengths
@@ -195,12 +204,14 @@ def segment_properties(body, height, mass):
     return out, ankle
 
 
-def generate_urdf(height=DEFAULT_HEIGHT, mass=DEFAULT_MASS, body=None):
+def generate_urdf(height: float = DEFAULT_HEIGHT, mass: float = DEFAULT_MASS,
+                  body: Body | None = None) -> str:
     """The URDF text of HC-1 for a standing `height` [m] and body `mass` [kg]."""
     return build(height, mass, body)[0]
 
 
-def build(height=DEFAULT_HEIGHT, mass=DEFAULT_MASS, body=None):
+def build(height: float = DEFAULT_HEIGHT, mass: float = DEFAULT_MASS,
+          body: Body | None = None) -> tuple[str, dict[str, str]]:
     """(URDF text, {link: de Leva segment it belongs to}) of HC-1 (see :func:`generate_urdf`)."""
     body = body_data() if body is None else body
     H = float(height)
@@ -214,7 +225,7 @@ def build(height=DEFAULT_HEIGHT, mass=DEFAULT_MASS, body=None):
     z_sjc = win['shoulder_height'] * H
     y_sjc = (win['biacromial_breadth'] / 2 - 0.023) * H   # assumption: 40 mm medial at 1.75 m
 
-    def inertia(s, mass, axes='xyz'):
+    def inertia(s: str, mass: float, axes: str = 'xyz') -> tuple[float, float, float]:
         """Principal moments of a link of `mass` with segment `s`'s radii of gyration."""
         r = seg[s]['radii']   # sag (x), trans (y), long: along z, or along x for the foot
         sag, trans, lng = (mass * r ** 2)

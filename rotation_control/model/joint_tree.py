@@ -87,7 +87,7 @@ class JointTree:
 
 
 @njit
-def _quat_matrix(x, y, z, w):
+def _quat_matrix(x: float, y: float, z: float, w: float) -> np.ndarray:
     n = np.sqrt(x * x + y * y + z * z + w * w)
     x, y, z, w = x / n, y / n, z / n, w / n
     r = np.empty((3, 3))
@@ -98,7 +98,7 @@ def _quat_matrix(x, y, z, w):
 
 
 @njit
-def _axis_angle(axis, angle):
+def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
     c, s = np.cos(angle), np.sin(angle)
     x, y, z = axis[0], axis[1], axis[2]
     t = 1 - c
@@ -110,7 +110,8 @@ def _axis_angle(axis, angle):
 
 
 @njit
-def _compose(r_a, t_a, r_b, t_b, r_out, t_out):
+def _compose(r_a: np.ndarray, t_a: np.ndarray, r_b: np.ndarray, t_b: np.ndarray,
+             r_out: np.ndarray, t_out: np.ndarray) -> None:
     """(r_out, t_out) = (r_a, t_a) * (r_b, t_b), written out (tiny products beat BLAS calls)."""
     for i in range(3):
         t_out[i] = t_a[i] + r_a[i, 0] * t_b[0] + r_a[i, 1] * t_b[1] + r_a[i, 2] * t_b[2]
@@ -119,7 +120,9 @@ def _compose(r_a, t_a, r_b, t_b, r_out, t_out):
 
 
 @njit
-def joint_placements(q, parent, kind, axis, placement_rotation, placement_translation, idx_q):
+def joint_placements(q: np.ndarray, parent: np.ndarray, kind: np.ndarray, axis: np.ndarray,
+                     placement_rotation: np.ndarray, placement_translation: np.ndarray,
+                     idx_q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """World rotation (nj, 3, 3) and translation (nj, 3) of each joint frame at configuration q."""
     nj = parent.shape[0]
     rot = np.zeros((nj, 3, 3))

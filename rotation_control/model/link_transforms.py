@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
+from numpy.typing import ArrayLike
 
 from rotation_control.errors import ConfigError
 
@@ -37,28 +38,27 @@ class LinkTransforms:
             root = ET.fromstring(robot.urdf_text)
         except ET.ParseError as exc:
             raise ConfigError(f'{robot.urdf_path}: not valid URDF XML ({exc})') from exc
-        self.pairs = []          # (parent link, child link), in URDF order
-        self._frames = []        # (parent frame id, child frame id)
+        self.pairs: list[tuple[str, str]] = []       # (parent link, child link), in URDF order
+        self._frames: list[tuple[int, int]] = []     # (parent frame id, child frame id)
         for joint in root.iter('joint'):
             parent, child = joint.find('parent'), joint.find('child')
             if parent is None or child is None:
                 raise ConfigError(f"{robot.urdf_path}: joint '{joint.get('name')}' needs a "
                                   f"<parent link=...> and a <child link=...>")
-            names = parent.get('link'), child.get('link')
-            ids = [self._body_frame(name) for name in names]
+            names = parent.get('link', ''), child.get('link', '')
             self.pairs.append(names)
-            self._frames.append(tuple(ids))
+            self._frames.append((self._body_frame(names[0]), self._body_frame(names[1])))
 
-    def _body_frame(self, link):
+    def _body_frame(self, link: str) -> int:
         if not self.model.existBodyName(link):
             raise ConfigError(f"{self.robot.urdf_path}: link '{link}' is not a body of the model")
         return self.model.getBodyId(link)
 
-    def __call__(self, q):
+    def __call__(self, q: ArrayLike) -> list[tuple[str, str, np.ndarray, np.ndarray]]:
         """[(parent, child, translation (3,) [m], quaternion (x, y, z, w))] at configuration q."""
         pin.framesForwardKinematics(self.model, self.data, np.asarray(q, dtype=float))
         oMf = self.data.oMf
-        out = []
+        out: list[tuple[str, str, np.ndarray, np.ndarray]] = []
         for (parent, child), (i, j) in zip(self.pairs, self._frames):
             placement = oMf[i].actInv(oMf[j])
             out.append((parent, child, placement.translation.copy(),

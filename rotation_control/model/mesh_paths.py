@@ -26,6 +26,7 @@ import re
 import site
 import sys
 import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from pathlib import Path
 
 from rotation_control.errors import ModelError
@@ -33,12 +34,13 @@ from rotation_control.errors import ModelError
 _PACKAGE = re.compile(r'^package://([^/]+)/(.*)$')
 
 
-def package_roots(package, urdf_dir, package_dirs=()):
+def package_roots(package: str, urdf_dir: str | Path,
+                  package_dirs: Sequence[str | Path] = ()) -> list[Path]:
     """Candidate folders of ROS package `package`, in search order (module docstring)."""
-    roots = []
-    for base in [*package_dirs, *os.environ.get('ROS_PACKAGE_PATH', '').split(os.pathsep)]:
-        if base:
-            base = Path(base)
+    roots: list[Path] = []
+    for given in [*package_dirs, *os.environ.get('ROS_PACKAGE_PATH', '').split(os.pathsep)]:
+        if given:
+            base = Path(given)
             roots += [base] if base.name == package else [base / package]
     for prefix in os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep):
         if prefix:
@@ -50,7 +52,7 @@ def package_roots(package, urdf_dir, package_dirs=()):
     return roots
 
 
-def _site_packages():
+def _site_packages() -> list[str]:
     """This interpreter's site-packages folders (the virtual environment's first)."""
     folders = [p for p in sys.path if p.endswith('site-packages')]
     try:
@@ -60,7 +62,7 @@ def _site_packages():
     return list(dict.fromkeys(folders))
 
 
-def resolve_uri(uri, urdf_dir, package_dirs=()):
+def resolve_uri(uri: str, urdf_dir: str | Path, package_dirs: Sequence[str | Path] = ()) -> Path:
     """Absolute path of a URDF mesh reference, or a ModelError naming where it was looked for.
 
     Args:
@@ -89,7 +91,8 @@ def resolve_uri(uri, urdf_dir, package_dirs=()):
     return path.resolve()
 
 
-def resolved_urdf_text(urdf_text, urdf_dir, package_dirs=()):
+def resolved_urdf_text(urdf_text: str, urdf_dir: str | Path,
+                       package_dirs: Sequence[str | Path] = ()) -> str:
     """`urdf_text` with every ``<mesh filename>`` an absolute path.
 
     The text is unchanged when the URDF has no meshes. Raises ModelError for a collision mesh that

@@ -13,17 +13,23 @@ The pair's sign s makes theta_l = s theta_r the mirror image: with both joints' 
 u_r in the neutral configuration, the reflection M of a rotation about u_l by theta is the
 rotation about -M u_l (an axis is a pseudovector) by theta, so s = -u_r . (M u_l) = +-1.
 """
+from __future__ import annotations
+
 import re
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pinocchio as pin
+
+if TYPE_CHECKING:
+    from rotation_control.model import RobotModel
 
 MIRROR = np.diag([1.0, -1.0, 1.0])   # reflection through the sagittal (x-z) plane
 _SIDES = [(r'(^|_)l(_|$)', r'\1r\2'), (r'left', 'right'), (r'Left', 'Right'), (r'^L', 'R'),
           (r'L$', 'R')]   # (left token, its right replacement)
 
 
-def _swapped(name):
+def _swapped(name: str) -> str | None:
     """`name` with its left token made right, or None when it has none."""
     for left, right in _SIDES:
         if re.search(left, name):
@@ -31,7 +37,8 @@ def _swapped(name):
     return None
 
 
-def structural_pairs(robot, tolerance=1e-3):
+def structural_pairs(robot: RobotModel, tolerance: float = 1e-3
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Mirrored actuated joint pairs of `robot`: (left indices, right indices, signs).
 
     Arrays of shape (p,), indices into ``robot.joint_names``, left joints in joint order.
@@ -48,7 +55,7 @@ def structural_pairs(robot, tolerance=1e-3):
     axis = {j: _world_axis(model, data, j) for j in ids}
     size = {j: len(model.subtrees[j]) for j in ids}
     tol = tolerance * max(robot.height, 1e-9)
-    pair_of = {}
+    pair_of: dict[int, int] = {}
     for j in ids:
         if pos[j][1] <= tol:
             continue
@@ -62,7 +69,9 @@ def structural_pairs(robot, tolerance=1e-3):
             found = [k for k in found if model.names[k] == hint] or found
         if found:
             pair_of[j], pair_of[found[0]] = found[0], j
-    il, ir, signs = [], [], []
+    il: list[int] = []
+    ir: list[int] = []
+    signs: list[float] = []
     for j in ids:
         k = pair_of.get(j)
         if k is None or pos[j][1] <= tol:
@@ -73,7 +82,7 @@ def structural_pairs(robot, tolerance=1e-3):
     return np.array(il, dtype=int), np.array(ir, dtype=int), np.array(signs)
 
 
-def _world_axis(model, data, joint_id):
+def _world_axis(model: Any, data: Any, joint_id: int) -> np.ndarray:
     """World-frame rotation axis of a one-dof joint (after computeJointJacobians)."""
     J = pin.getJointJacobian(model, data, joint_id, pin.ReferenceFrame.WORLD)
     column = J[3:, model.joints[joint_id].idx_v]

@@ -11,7 +11,8 @@ Conventions (pinocchio's, used everywhere in this package):
 from __future__ import annotations
 
 import fnmatch
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
+from typing import Any
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -29,7 +30,7 @@ from rotation_control.resources import robot_config_path, share_dir, urdf_path
 BASE_DOFS = 6
 
 
-def _collision_names(urdf_text, path):
+def _collision_names(urdf_text: str, path: str | Path) -> dict[tuple[str | None, int], str]:
     """Map (link, index) -> unique collision name, in file order (pinocchio names them link_i).
 
     A collision's ``name`` attribute when it has one that no other collision has; otherwise
@@ -42,16 +43,17 @@ def _collision_names(urdf_text, path):
         raise ModelError(f'{path}: the URDF does not parse as XML: {exc}') from exc
     if root.tag != 'robot':
         raise ModelError(f"{path}: the URDF's root element is <{root.tag}>, expected <robot>")
-    given = {}
-    for link in root.findall('link'):
-        for i, col in enumerate(link.findall('collision')):
-            given[(link.get('name'), i)] = col.get('name')
-    counts = {}
-    for name in given.values():
-        counts[name] = counts.get(name, 0) + 1
-    names, taken = {}, set()
-    for (link, i), name in given.items():
-        name = name if name and counts[name] == 1 else f'{link}_{i}'
+    given: dict[tuple[str | None, int], str | None] = {}
+    for element in root.findall('link'):
+        for i, col in enumerate(element.findall('collision')):
+            given[(element.get('name'), i)] = col.get('name')
+    counts: dict[str | None, int] = {}
+    for attribute in given.values():
+        counts[attribute] = counts.get(attribute, 0) + 1
+    names: dict[tuple[str | None, int], str] = {}
+    taken: set[str] = set()
+    for (link, i), attribute in given.items():
+        name = attribute if attribute and counts[attribute] == 1 else f'{link}_{i}'
         while name in taken:
             name += '_'
         names[(link, i)] = name
@@ -181,26 +183,29 @@ class RobotModel:
         except ModelError as exc:
             raise ModelError(f'{self.urdf_path}: {exc}') from None
 
-    def _check_links(self, links, key):
+    def _check_links(self, links: Iterable[str], key: str) -> list[str]:
         for link in links:
             if link not in self._link_names:
                 raise ModelError(f"{self.config_file}: {key} names link '{link}', which is not in "
                                  f"{self.urdf_path.name}; links: {', '.join(self._link_names)}")
         return list(links)
 
-    def _check_joints(self, names, key):
+    def _check_joints(self, names: Iterable[str], key: str) -> None:
         for name in names:
             if name not in self.joint_names:
                 raise ModelError(f"{self.config_file}: {key} names joint '{name}', which is not in "
                                  f"{self.urdf_path.name}; joints: {', '.join(self.joint_names)}")
 
-    def _build_contacts(self, config, geometry, collision_names):
+    def _build_contacts(self, config: Mapping[str, Any], geometry: Any,
+                        collision_names: Mapping[tuple[str | None, int], str]
+                        ) -> tuple[ContactGeometry, ...]:
         """Every collision shape pinocchio loaded, as contact geometry (in file order).
 
         The config's optional ``contacts`` (link names: all of a link's collisions; or collision
         names) says which of them the controller may use; the rest still collide.
         """
-        by_name, links = {}, {}
+        by_name: dict[str, tuple[Any, str]] = {}
+        links: dict[str, list[str]] = {}
         for obj in geometry.geometryObjects:
             link = self.model.frames[obj.parentFrame].name
             index = int(obj.name.rsplit('_', 1)[1])
@@ -208,7 +213,7 @@ class RobotModel:
             by_name[obj.name] = (obj, link)
             links.setdefault(link, []).append(obj.name)
         wanted = config.get('contacts')
-        names = []
+        names: list[str] = []
         if wanted is not None:
             for entry in wanted:
                 if entry in links:
@@ -221,7 +226,7 @@ class RobotModel:
                         f"with a <collision> nor a collision of {self.urdf_path.name}; links with "
                         f"collisions: {', '.join(sorted(links))}")
         controlled = set(by_name) if wanted is None else set(names)
-        contacts = []
+        contacts: list[ContactGeometry] = []
         for name in by_name:    # all of them collide; those not listed are held out of control
             obj, link = by_name[name]
             shape = shape_points(obj.geometry)
@@ -251,7 +256,7 @@ class RobotModel:
         """
         return [k for side in sorted(self.feet) for k in self.link_contacts(self.feet[side])]
 
-    def _apply_actuators(self, config):
+    def _apply_actuators(self, config: Mapping[str, Any]) -> None:
         """Armature and viscous damping per joint.
 
         The URDF's damping, the servo models' armature (if a servo config is named), then the robot
@@ -260,7 +265,7 @@ class RobotModel:
         self.armature = np.zeros(self.na)
         self.damping = np.array(self.model.damping[BASE_DOFS:])
         self.torque_resolution = np.zeros(self.na)  # N·m per command count; 0 = continuous
-        self.actuator_models = {}
+        self.actuator_models: dict[str, str] = {}
         facts_of = self._apply_servos(config) if 'servos' in config else {}
         # per-joint settings of the robot config win over the servo models' and the URDF's
         for key, values in (('armature', self.armature), ('damping', self.damping)):
@@ -296,12 +301,12 @@ class RobotModel:
                              f'got {dict(zip(self.joint_names, out.tolist()))}')
         return out
 
-    def _apply_servos(self, config):
+    def _apply_servos(self, config: Mapping[str, Any]) -> dict[str, dict]:
         """Armature and torque resolution per joint from the servo config's Dynamixel models.
 
         Returns each servo joint's datasheet facts by joint name.
         """
-        facts_of = {}
+        facts_of: dict[str, dict] = {}
         servos, servo_path = load_yaml(config['servos'])
         models, models_path = load_yaml(servos.get('models', 'dynamixel_models.yaml'))
         joints = require(servos, 'joints', servo_path, 'servo of each joint')
@@ -322,7 +327,7 @@ class RobotModel:
             facts_of[name] = facts
         return facts_of
 
-    def _build_actuators(self, config, facts_of):
+    def _build_actuators(self, config: Mapping[str, Any], facts_of: dict[str, dict]) -> None:
         """The torque-speed envelope of each joint (``self.actuators``, model/actuator.py)."""
         self.actuators = build_actuators(config, self.joint_names, self.effort_limit,
                                          self.velocity_limit, facts_of, self.damping,

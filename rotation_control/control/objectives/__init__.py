@@ -15,10 +15,16 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
+
+if TYPE_CHECKING:
+    from rotation_control.control.wbc_problem import ControlContext
+    from rotation_control.model import RobotModel
 
 
 @dataclass(frozen=True)
@@ -54,6 +60,9 @@ def term(name: str, A: np.ndarray | None, b: ArrayLike, weight: float | ArrayLik
 
 
 REGISTRY: dict[str, type[Objective]] = {}   # config/wbc.yaml section name -> Objective subclass
+
+# (R (r, nv), b (r,), w scalar or (r,)) of :meth:`Objective.acceleration_rows`, or None
+AccelerationRows = tuple[np.ndarray, np.ndarray, 'float | np.ndarray'] | None
 
 
 class Objective:
@@ -106,13 +115,13 @@ class Objective:
     kernel_slot = 'acceleration_rows'
     weight: float | ArrayLike = 1.0
 
-    def __init_subclass__(cls, **kwargs):
+    def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
         if cls.name is not None and not cls.__name__.startswith('_'):
             REGISTRY[cls.name] = cls
 
     @classmethod
-    def from_config(cls, robot, section):
+    def from_config(cls, robot: RobotModel, section: Mapping[str, Any]) -> Objective | None:
         """The objective of config section `section` (a mapping) for `robot`, or None.
 
         None leaves it out of the controller: an objective whose ``weight`` is zero everywhere
@@ -123,11 +132,11 @@ class Objective:
             return None
         return objective
 
-    def terms(self, ctx):
+    def terms(self, ctx: ControlContext) -> list[Term]:
         """This tick's terms: a list of :class:`Term` over x = (tau, gamma, a, lambda)."""
         raise NotImplementedError(f'{type(self).__name__} does not define terms(ctx)')
 
-    def acceleration_rows(self, ctx):
+    def acceleration_rows(self, ctx: ControlContext) -> AccelerationRows:
         """This tick's terms as rows R a = b on the accelerations, or None.
 
         Returns (R, b, w): R shape (r, nv), b (r,), w scalar or (r,) (r may be 0), for the
@@ -139,23 +148,25 @@ class Objective:
         terms = self.terms(ctx)
         if any(t.cols != ctx.vars.a or t.A is None for t in terms):
             return None
-        if len(terms) == 1:
-            return terms[0].A, terms[0].b, terms[0].w
-        if not terms:
+        rows = [(t.A, t.b, t.w) for t in terms if t.A is not None]   # every term, as rows
+        if len(rows) == 1:
+            return rows[0]
+        if not rows:
             return np.zeros((0, ctx.vars.nv)), np.zeros(0), 0.0
         # one weight for the stack: scale each term's rows by sqrt(w) (weights are >= 0)
-        R = np.vstack([t.A * np.sqrt(t.w if np.isscalar(t.w) else t.w[:, None]) for t in terms])
-        return R, np.concatenate([t.b * np.sqrt(t.w) for t in terms]), 1.0
+        R = np.vstack([A * np.sqrt(w[:, None] if isinstance(w, np.ndarray) else w)
+                       for A, _, w in rows])
+        return R, np.concatenate([b * np.sqrt(w) for _, b, w in rows]), 1.0
 
 
-def objective_classes():
+def objective_classes() -> dict[str, type[Objective]]:
     """{config name: Objective subclass} of every objective module in this package."""
     for module in pkgutil.iter_modules(__path__):
         importlib.import_module(f'{__name__}.{module.name}')
     return dict(REGISTRY)
 
 
-def make_objectives(robot, config):
+def make_objectives(robot: RobotModel, config: Mapping[str, Any]) -> list[Objective]:
     """The controller's objectives for `robot`, one per section of `config` naming an objective class.
 
     `config` is config/wbc.yaml merged with the overrides; the objectives come in the config's

@@ -55,7 +55,7 @@ class BlendObjective(Objective):
 
 
 @lru_cache(maxsize=4)
-def _identity(n):
+def _identity(n: int) -> np.ndarray:
     eye = np.eye(n)
     eye.flags.writeable = False
     return eye

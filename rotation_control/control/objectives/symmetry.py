@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from rotation_control._jit import njit
-from rotation_control.control.objectives import Objective, Term, term
+from rotation_control.control.objectives import AccelerationRows, Objective, Term, term
 from rotation_control.model.mirror_joints import structural_pairs
 
 if TYPE_CHECKING:
@@ -69,7 +69,8 @@ def pair_differences(q: np.ndarray, v: np.ndarray, pairs: tuple[np.ndarray, np.n
 
 
 @njit
-def _rows(q, v, joint_inertia, il, ir, s, kp, kd, nv):
+def _rows(q: np.ndarray, v: np.ndarray, joint_inertia: np.ndarray, il: np.ndarray, ir: np.ndarray,
+          s: np.ndarray, kp: float, kd: float, nv: int) -> tuple[np.ndarray, np.ndarray]:
     """The rows of :meth:`SymmetryObjective.rows`.
 
     Pair by pair (compiled: a control tick builds them, and a dozen numpy calls cost more than the
@@ -94,6 +95,7 @@ class SymmetryObjective(Objective):
     name = 'symmetry'
     uses_points = False
     kernel_slot = 'acceleration_rows'
+    weight: float
 
     def __init__(self, kp: float, kd: float, weight: float) -> None:
         self.kp, self.kd, self.weight = float(kp), float(kd), weight
@@ -111,7 +113,7 @@ class SymmetryObjective(Objective):
         il, ir, s = self.pairs(ctx.robot)
         return _rows(ctx.q, ctx.v, ctx.joint_inertia, il, ir, s, self.kp, self.kd, ctx.robot.nv)
 
-    def acceleration_rows(self, ctx):
+    def acceleration_rows(self, ctx: ControlContext) -> AccelerationRows:
         """(A, b, weight) of :meth:`rows`, straight from the compiled rows."""
         A, b = self.rows(ctx)
         return A, b, self.weight

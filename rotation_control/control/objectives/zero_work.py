@@ -9,8 +9,9 @@ integration, before position integration), is driven to zero with weight Wv = 10
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from functools import lru_cache
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -18,9 +19,10 @@ from rotation_control.control.objectives import Objective, Term, term
 
 if TYPE_CHECKING:
     from rotation_control.control.wbc_problem import ControlContext
+    from rotation_control.model import RobotModel
 
 
-def zero_work_weight(robot, section):
+def zero_work_weight(robot: RobotModel, section: Mapping[str, Any]) -> float:
     """W_v of the zero-work objective.
 
     ``weight`` as given, or ``normalised_weight`` x (m l)^2 with the robot's mass m [kg] and height
@@ -43,7 +45,7 @@ class ZeroWorkObjective(Objective):
         self.weight = weight
 
     @classmethod
-    def from_config(cls, robot, section):
+    def from_config(cls, robot: RobotModel, section: Mapping[str, Any]) -> ZeroWorkObjective:
         """W_v from ``weight`` or ``normalised_weight`` (see :func:`zero_work_weight`)."""
         return cls(weight=zero_work_weight(robot, section))
 
@@ -67,12 +69,8 @@ class RegularizationObjective(Objective):
 
     def __init__(self, weight_a: float, weight_tau: float, weight_gamma: float) -> None:
         self.weights = (weight_a, weight_tau, weight_gamma)
+        self.weight = self.weights   # the objective's weight: (w_a, w_tau, w_gamma)
         self._w: dict[int, np.ndarray] = {}
-
-    @property
-    def weight(self):
-        """(w_a, w_tau, w_gamma)."""
-        return self.weights
 
     def terms(self, ctx: ControlContext) -> list[Term]:
         """One diagonal term (a, tau, gamma) = 0 over the contact-independent prefix of x."""
@@ -109,7 +107,7 @@ class ForceRegularizationObjective(Objective):
 
 
 @lru_cache(maxsize=64)
-def _zeros(n):
+def _zeros(n: int) -> np.ndarray:
     zero = np.zeros(n)
     zero.flags.writeable = False
     return zero
