@@ -5,6 +5,7 @@
 Every message names the cause and, where there is a choice, the valid choices, so the CLI can
 print it as one paragraph and exit with code 2.
 """
+from typing import Any
 
 
 class RotationControlError(Exception):
@@ -32,7 +33,14 @@ class ServoError(RotationControlError):
 
 
 class PlanningError(RotationControlError):
-    """The flight planner could not produce a plan."""
+    """The flight planner could not produce a plan.
+
+    Attributes:
+        solution: the infeasible TrajectorySolution, when a solver returned one (set by
+            :func:`rotation_control.planner.takeoff.checked`; absent otherwise).
+    """
+
+    solution: Any
 
 
 def unknown_choice(kind, name, choices, where=None):

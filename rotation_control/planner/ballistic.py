@@ -34,7 +34,7 @@ class InertiaSchedule:
     times: np.ndarray
     radii: np.ndarray
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         self.times = np.asarray(self.times, dtype=float)
         self.radii = np.asarray(self.radii, dtype=float)
         if self.times.ndim != 1 or self.times.size < 1 or np.any(np.diff(self.times) <= 0):
@@ -96,12 +96,12 @@ class FlightResult:
         return self.states[-1]
 
 
-def _omega(mass, radii, Re, H):
+def _omega(mass: float, radii: np.ndarray, Re: np.ndarray, H: np.ndarray) -> np.ndarray:
     moments = np.array(principal_moments_rows(mass, radii))
     return Re @ ((Re.T @ H) / moments)
 
 
-def _orthonormalize(R):
+def _orthonormalize(R: np.ndarray) -> np.ndarray:
     u, _, vt = np.linalg.svd(R)
     return u @ vt
 
@@ -135,7 +135,7 @@ def integrate_flight(y_known: np.ndarray, duration: float, schedule: InertiaSche
     total = np.zeros(3)
     t = t_known
 
-    def rate(t, dR):
+    def rate(t: float, dR: np.ndarray) -> np.ndarray:
         return so3.hat(_omega(mass, schedule(t), dR @ R_e0, H)) @ dR
 
     for i in range(steps):
@@ -159,7 +159,9 @@ def integrate_flight(y_known: np.ndarray, duration: float, schedule: InertiaSche
     return FlightResult(times=knots, states=states, excursion_path=path - path[0])
 
 
-def _state_at(y_known, t_known, t, dR, schedule, mass, gravity, R_e0, R_phi0):
+def _state_at(y_known: np.ndarray, t_known: float, t: float, dR: np.ndarray,
+              schedule: InertiaSchedule, mass: float, gravity: np.ndarray, R_e0: np.ndarray,
+              R_phi0: np.ndarray) -> np.ndarray:
     tau = t - t_known
     v_known = y_known[LINEAR] / mass
     y = np.empty(STATE_SIZE)

@@ -11,11 +11,12 @@ Each value is a convex combination of four control points (convex-hull property)
 planner enforce convex constraints (the friction pyramid) on the control points for all t.
 """
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control.errors import PlanningError
 
 
-def _local_basis(tau, derivative):
+def _local_basis(tau: ArrayLike, derivative: int) -> np.ndarray:
     """Basis weights, shape (len(tau), 4), of a segment at local parameters tau."""
     t = np.asarray(tau, dtype=float)[:, None]
     if derivative == 0:
@@ -32,7 +33,7 @@ def _local_basis(tau, derivative):
 class UniformCubicBSpline:
     """Uniform cubic B-spline with `n_control` control points over [0, duration] [s]."""
 
-    def __init__(self, n_control, duration):
+    def __init__(self, n_control: int, duration: float) -> None:
         if int(n_control) < 4:
             raise PlanningError(
                 f'a cubic B-spline needs at least 4 control points, got {n_control}')
@@ -43,13 +44,13 @@ class UniformCubicBSpline:
         self.segments = self.n_control - 3
         self.segment_length = self.duration / self.segments
 
-    def basis(self, t, derivative=0):
+    def basis(self, t: ArrayLike, derivative: int = 0) -> np.ndarray:
         """Matrix B, shape (len(t), n_control), with spline(t) = B @ control_points.
 
         t in [s] is clamped to [0, duration]; `derivative` 1 or 2 gives d/dt or d^2/dt^2.
         """
-        t = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0, self.duration)
-        s = t / self.segment_length
+        clamped = np.clip(np.atleast_1d(np.asarray(t, dtype=float)), 0, self.duration)
+        s = clamped / self.segment_length
         seg = np.minimum(np.floor(s).astype(int), self.segments - 1)
         local = _local_basis(s - seg, derivative) / self.segment_length ** derivative
         B = np.zeros((s.size, self.n_control))
@@ -58,11 +59,11 @@ class UniformCubicBSpline:
             B[rows, seg + k] = local[:, k]
         return B
 
-    def evaluate(self, control_points, t, derivative=0):
+    def evaluate(self, control_points: ArrayLike, t: ArrayLike, derivative: int = 0) -> np.ndarray:
         """Spline values, shape (len(t), dim), for control points of shape (n_control, dim)."""
         return self.basis(t, derivative) @ np.asarray(control_points, dtype=float)
 
-    def fit(self, t, values):
+    def fit(self, t: ArrayLike, values: ArrayLike) -> np.ndarray:
         """Least-squares control points, shape (n_control, dim), through samples `values` at t."""
         B = self.basis(t)
         return np.linalg.lstsq(B, np.asarray(values, dtype=float), rcond=None)[0]

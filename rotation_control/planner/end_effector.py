@@ -11,9 +11,13 @@ Gauss-Newton converges in a single step from any start: its Jacobian is the spli
 matrix (what forward differences would return, without their rounding), and that step is one
 linear least-squares solve.
 """
+from __future__ import annotations
+
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control.errors import PlanningError
 from rotation_control.planner import so3
@@ -24,12 +28,12 @@ PATH_WEIGHT = 1.0        # Wz, Wzd elsewhere: follow the reference loosely
 ACCELERATION_WEIGHT = 1e-4   # Wzdd [s^4]: smoothness against tracking
 
 
-def flat_on_ground(pose, ground_height=0.0):
+def flat_on_ground(pose: ArrayLike, ground_height: float = 0.0) -> np.ndarray:
     """Pose (p, phi), shape (6,), projected flat: p_z = ground_height, roll and pitch removed."""
-    pose = np.asarray(pose, dtype=float)
-    R = so3.exp(pose[3:])
+    z = np.asarray(pose, dtype=float)
+    R = so3.exp(z[3:])
     yaw = np.arctan2(R[1, 0], R[0, 0])
-    return np.concatenate([[pose[0], pose[1], ground_height], [0.0, 0.0, yaw]])
+    return np.concatenate([[z[0], z[1], ground_height], [0.0, 0.0, yaw]])
 
 
 @dataclass
@@ -39,21 +43,22 @@ class EndEffectorTrajectory:
     spline: UniformCubicBSpline
     control_points: np.ndarray
 
-    def pose(self, t):
+    def pose(self, t: ArrayLike) -> np.ndarray:
         """z(t) = (p, phi), shape (K, 6)."""
         return self.spline.evaluate(self.control_points, t)
 
-    def velocity(self, t):
+    def velocity(self, t: ArrayLike) -> np.ndarray:
         """z_dot(t), shape (K, 6)."""
         return self.spline.evaluate(self.control_points, t, derivative=1)
 
-    def acceleration(self, t):
+    def acceleration(self, t: ArrayLike) -> np.ndarray:
         """z_ddot(t), shape (K, 6): the feed-forward for the acceleration-level tracker."""
         return self.spline.evaluate(self.control_points, t, derivative=2)
 
 
-def landing_targets(start_pose, start_velocity, landing_pose, k, reference_poses=None,
-                    ground_height=0.0):
+def landing_targets(start_pose: ArrayLike, start_velocity: ArrayLike, landing_pose: ArrayLike,
+                    k: int, reference_poses: ArrayLike | None = None,
+                    ground_height: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """(zhat, zhat_dot), each shape (k, 6): from the apex state to a flat, resting landing.
 
     Interior targets come from `reference_poses` (shape (k, 6), rows 2..k-1 used) or, without a
@@ -69,12 +74,14 @@ def landing_targets(start_pose, start_velocity, landing_pose, k, reference_poses
     else:
         z[:] = np.asarray(reference_poses, dtype=float)
     z[0], z[-1] = start_pose, end
-    rates = np.gradient(z, axis=0)
+    rates = np.asarray(np.gradient(z, axis=0))
     rates[0], rates[-1] = start_velocity, 0.0
     return z, rates
 
 
-def plan_end_effector(duration, z_targets, rate_targets, n_control=8, weights=None):
+def plan_end_effector(duration: float, z_targets: ArrayLike, rate_targets: ArrayLike,
+                      n_control: int = 8, weights: Sequence[np.ndarray] | None = None
+                      ) -> EndEffectorTrajectory:
     """Solve Eq. 11 over [0, duration] [s] with targets at k uniform steps.
 
     Args:
@@ -86,21 +93,22 @@ def plan_end_effector(duration, z_targets, rate_targets, n_control=8, weights=No
             :data:`ENDPOINT_WEIGHT`, interior :data:`PATH_WEIGHT`, accelerations
             :data:`ACCELERATION_WEIGHT`.
     """
-    z_targets = np.asarray(z_targets, dtype=float)
-    rate_targets = np.array(rate_targets, dtype=float)
-    k = z_targets.shape[0]
-    if z_targets.shape != (k, 6) or rate_targets.shape != (k, 6):
-        raise PlanningError(f'targets must have shape (k, 6), got {z_targets.shape} and '
-                            f'{rate_targets.shape}')
+    z_hat = np.asarray(z_targets, dtype=float)
+    rate_hat = np.array(rate_targets, dtype=float)
+    k = z_hat.shape[0]
+    if z_hat.shape != (k, 6) or rate_hat.shape != (k, 6):
+        raise PlanningError(f'targets must have shape (k, 6), got {z_hat.shape} and '
+                            f'{rate_hat.shape}')
     t = np.linspace(0, duration, k)
-    rate_targets[1:-1] /= t[1] - t[0]
+    rate_hat[1:-1] /= t[1] - t[0]
     if weights is None:
         wz = np.full((k, 6), PATH_WEIGHT)
         wz[[0, -1]] = ENDPOINT_WEIGHT
         weights = (wz, wz.copy(), np.full((k, 6), ACCELERATION_WEIGHT))
     spline = UniformCubicBSpline(n_control, duration)
-    rows, rhs = [], []
-    for derivative, target, w in zip((0, 1, 2), (z_targets, rate_targets, np.zeros((k, 6))),
+    rows: list[np.ndarray] = []
+    rhs: list[np.ndarray] = []
+    for derivative, target, w in zip((0, 1, 2), (z_hat, rate_hat, np.zeros((k, 6))),
                                      weights):
         B = spline.basis(t, derivative)
         for d in range(6):

@@ -3,7 +3,9 @@
 """A behavior's flight-planner settings (config/flight_planner.yaml) and the body they apply to."""
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -41,7 +43,7 @@ class Body:
         return self.poses[name]
 
 
-def _vector(entry, key, where, size=3):
+def _vector(entry: Mapping[str, Any], key: str, where: str, size: int = 3) -> np.ndarray:
     value = np.asarray(require(entry, key, where), dtype=float)
     if value.shape != (size,):
         raise ConfigError(f'{where}: {key} must be {size} numbers, got {value.tolist()}')

@@ -12,19 +12,27 @@ accepts x of shape (n, P)); that is still n + 1 model evaluations per Jacobian. 
 (~1e-8 relative) can stall the line search at large penalty weights; only then is the step
 retried with central differences (counted in ``info['jacobians']``).
 """
+from __future__ import annotations
+
 import time
+from collections.abc import Callable, Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 import scipy.sparse as sparse
 import scipy.sparse.linalg as sparse_linalg
 
 from rotation_control.planner.solution import TrajectorySolution
+from rotation_control.planner.trajectory_problem import TrajectoryProblem
+
+Residuals = Callable[[np.ndarray], np.ndarray]   # x (n,) -> r (k,), and x (n, P) -> r (k, P)
+Jacobian = Callable[[Residuals, np.ndarray], tuple[np.ndarray, np.ndarray]]
 
 PENALTIES = (1e4, 1e6, 1e8)   # rho: from the boundary weight upwards; the defects shrink ~ 1/rho
 MIN_STEP = 1e-6
 
 
-def penalized_residuals(problem, x, rho):
+def penalized_residuals(problem: TrajectoryProblem, x: np.ndarray, rho: float) -> np.ndarray:
     """Residual vector (matrix, for x of shape (n, P)) of the penalized least-squares problem."""
     s = np.sqrt(rho)
     parts = [problem.objective_residuals(x), s * problem.defects(x)]
@@ -34,7 +42,8 @@ def penalized_residuals(problem, x, rho):
     return np.concatenate(parts, axis=0)
 
 
-def forward_difference_jacobian(fun, x, relative_step=1.5e-8):
+def forward_difference_jacobian(fun: Residuals, x: np.ndarray, relative_step: float = 1.5e-8
+                                ) -> tuple[np.ndarray, np.ndarray]:
     """(fun(x), Jacobian at x) by forward differences; fun maps (n,) -> (k,) and (n, P) -> (k, P).
 
     x itself is the batch's first column, so every column sees the same arithmetic and entries of
@@ -46,8 +55,9 @@ def forward_difference_jacobian(fun, x, relative_step=1.5e-8):
     return F[:, 0], (F[:, 1:] - F[:, :1]) / steps
 
 
-def solve_gauss_newton(problem, x0=None, penalties=PENALTIES, max_inner=40, tolerance=1e-9,
-                       damping=1e-10):
+def solve_gauss_newton(problem: TrajectoryProblem, x0: ArrayLike | None = None,
+                       penalties: Sequence[float] = PENALTIES, max_inner: int = 40,
+                       tolerance: float = 1e-9, damping: float = 1e-10) -> TrajectorySolution:
     """Solve `problem` by the penalty method with Gauss-Newton inner solves.
 
     Args:
@@ -68,7 +78,8 @@ def solve_gauss_newton(problem, x0=None, penalties=PENALTIES, max_inner=40, tole
     converged = False
     counts = {'forward_difference_jacobian': 0, 'central_difference_jacobian': 0}
     for rho in penalties:
-        fun = lambda z, rho=rho: penalized_residuals(problem, z, rho)  # noqa: E731
+        def fun(z: np.ndarray, rho: float = rho) -> np.ndarray:
+            return penalized_residuals(problem, z, rho)
         x, iterations, converged = _gauss_newton(fun, x, max_inner, tolerance, damping, counts)
         total += iterations
     return TrajectorySolution(problem=problem, x=x, solver='gauss_newton', converged=converged,
@@ -76,7 +87,7 @@ def solve_gauss_newton(problem, x0=None, penalties=PENALTIES, max_inner=40, tole
                               info={'penalties': list(penalties), 'jacobians': counts})
 
 
-def _damped_step(J, r, damping):
+def _damped_step(J: sparse.csc_matrix, r: np.ndarray, damping: float) -> np.ndarray:
     """Solve min |J dx + r|^2 + damping |D dx|^2 (D: column norms of J) by normal equations.
 
     The columns are scaled to unit norm first (Jacobi): with the penalty weight the raw normal
@@ -88,7 +99,8 @@ def _damped_step(J, r, damping):
     return sparse_linalg.spsolve(A, -(Jn.T @ r), permc_spec='MMD_AT_PLUS_A') / scale
 
 
-def central_difference_jacobian(fun, x, relative_step=6e-6):
+def central_difference_jacobian(fun: Residuals, x: np.ndarray, relative_step: float = 6e-6
+                                ) -> tuple[np.ndarray, np.ndarray]:
     """(fun(x), Jacobian at x) by central differences: two evaluations per variable."""
     steps = relative_step * np.maximum(1.0, np.abs(x))
     n = x.size
@@ -97,18 +109,20 @@ def central_difference_jacobian(fun, x, relative_step=6e-6):
     return F[:, 0], (F[:, 1:n + 1] - F[:, n + 1:]) / (2 * steps)
 
 
-def _line_search(fun, x, dx, cost):
+def _line_search(fun: Residuals, x: np.ndarray, dx: np.ndarray, cost: float
+                 ) -> tuple[float | None, float]:
     step = 1.0
     while step >= MIN_STEP:
         r_new = fun(x + step * dx)
-        cost_new = r_new @ r_new
+        cost_new = float(r_new @ r_new)
         if np.isfinite(cost_new) and cost_new < cost:
             return step, cost_new
         step /= 2
     return None, cost
 
 
-def _gauss_newton(fun, x, max_iterations, tolerance, damping, counts):
+def _gauss_newton(fun: Residuals, x: np.ndarray, max_iterations: int, tolerance: float,
+                  damping: float, counts: dict[str, int]) -> tuple[np.ndarray, int, bool]:
     """Gauss-Newton with backtracking: x += a dx, a = 1, 1/2, ... until the cost decreases.
 
     Where the forward-difference direction does not descend (their rounding, ~1e-8 relative,
@@ -116,11 +130,11 @@ def _gauss_newton(fun, x, max_iterations, tolerance, damping, counts):
     differences before the solve is declared stationary; central differences are kept for the
     rest of this penalty weight once needed.
     """
-    jacobians = (forward_difference_jacobian, central_difference_jacobian)
+    jacobians: tuple[Jacobian, ...] = (forward_difference_jacobian, central_difference_jacobian)
     for it in range(1, max_iterations + 1):
         for jacobian in jacobians:
             r, J = jacobian(fun, x)
-            cost = r @ r
+            cost = float(r @ r)
             dx = _damped_step(sparse.csc_matrix(J), r, damping)
             step, cost_new = _line_search(fun, x, dx, cost)
             counts[jacobian.__name__] += 1

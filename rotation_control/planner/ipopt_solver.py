@@ -9,15 +9,19 @@ built once per problem structure (knots, spline sizes, contact count, mass, weig
 cached. The reference, state weights, contact points and support point are its parameters, so a
 re-plan (the landing stage) only pays for the solve.
 """
+from __future__ import annotations
+
 import time
+from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control.errors import PlanningError
 from rotation_control.planner.array_math import CasadiBackend
 from rotation_control.planner.centroidal_model import STATE_SIZE, state_rate
 from rotation_control.planner.solution import TrajectorySolution
-from rotation_control.planner.trajectory_problem import combine_stages
+from rotation_control.planner.trajectory_problem import TrajectoryProblem, combine_stages
 
 # Measured on the back flip's phases (one thread): MUMPS's own scaling tripled the solve time
 # (mumps_scaling 0), QAMD ordering saves a quarter on AMD/METIS (mumps_pivot_order 6), and the
@@ -25,17 +29,17 @@ from rotation_control.planner.trajectory_problem import combine_stages
 IPOPT_OPTIONS = {'expand': True, 'ipopt.print_level': 0, 'print_time': False, 'ipopt.sb': 'yes',
                  'ipopt.tol': 1e-9, 'ipopt.max_iter': 500, 'ipopt.mu_strategy': 'adaptive',
                  'ipopt.mumps_scaling': 0, 'ipopt.mumps_pivot_order': 6}
-_CACHE: dict = {}
+_CACHE: dict[tuple, tuple[Any, np.ndarray, np.ndarray]] = {}   # structure -> (solver, lbg, ubg)
 
 
-def _structure_key(problem):
+def _structure_key(problem: TrajectoryProblem) -> tuple:
     return (problem.n_steps, problem.duration, problem.n_contacts, problem.force_points,
             problem.radii_points, problem.rotation_points, problem.mass, problem.force_weight,
             problem.radii_rate_weight, problem.rotation_rate_weight, problem.friction,
             problem.com_distance, problem.integrator, tuple(problem.gravity))
 
 
-def _knot_rate(problem, backend):
+def _knot_rate(problem: TrajectoryProblem, backend: CasadiBackend) -> tuple[Any, Any]:
     """Eq. 9 at one time point as an SX Function (y, samples, contacts) -> y_dot.
 
     Mapped over the m steps and over the m + 1 knots.
@@ -50,7 +54,7 @@ def _knot_rate(problem, backend):
     return rate.map(problem.n_steps), rate.map(problem.n_steps + 1)
 
 
-def _build(problem):
+def _build(problem: TrajectoryProblem) -> tuple[Any, np.ndarray, np.ndarray]:
     """The NLP, lifted: x_nlp = (x, Hermite-Simpson midpoint states or RK4 stage derivatives).
 
     Lifted, every nonlinear term is one evaluation of Eq. 9 at one time point, so the Hessian of
@@ -71,7 +75,7 @@ def _build(problem):
     support = ca.MX.sym('support', 3)
     Y, Uf, Ue, Uv = problem.split(x, backend)
 
-    def samples(t):
+    def samples(t: np.ndarray) -> Any:
         rows = [ca.mtimes(Ue, problem.splines['radii'].basis(t).T),
                 ca.mtimes(Uv, problem.splines['rotation'].basis(t).T)]
         if n:
@@ -111,19 +115,19 @@ def _build(problem):
     return solver, lbg, ubg
 
 
-def _lifted_start(problem, x0):
+def _lifted_start(problem: TrajectoryProblem, x0: np.ndarray) -> np.ndarray:
     """x_nlp at x0: with the midpoints or stage derivatives that x0 implies."""
     if problem.integrator == 'hermite_simpson':
         return np.concatenate([x0, problem.hermite_simpson_midpoints(x0)[0].T.ravel()])
     return np.concatenate([x0] + [k.T.ravel() for k in problem.stage_rates(x0)])
 
 
-def clear_cache():
+def clear_cache() -> None:
     """Forget the built solvers (the next solve of each structure builds again)."""
     _CACHE.clear()
 
 
-def solve_ipopt(problem, x0=None):
+def solve_ipopt(problem: TrajectoryProblem, x0: ArrayLike | None = None) -> TrajectorySolution:
     """Solve `problem` (Eq. 10) with IPOPT; returns a TrajectorySolution.
 
     Raises PlanningError if IPOPT fails outright (not for a merely inexact solve; check
@@ -137,8 +141,8 @@ def solve_ipopt(problem, x0=None):
     solver, lbg, ubg = _CACHE[key]
     params = np.concatenate([problem.reference.ravel(), np.sqrt(problem.state_weights).ravel(),
                              problem.contact_points.T.ravel(), problem.support])
-    x0 = problem.initial_guess() if x0 is None else np.asarray(x0, dtype=float)
-    lifted = _lifted_start(problem, x0)
+    start = problem.initial_guess() if x0 is None else np.asarray(x0, dtype=float)
+    lifted = _lifted_start(problem, start)
     t1 = time.perf_counter()
     try:
         result = solver(x0=lifted, p=params, lbg=lbg, ubg=ubg)

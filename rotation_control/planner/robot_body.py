@@ -12,10 +12,11 @@ asks (:func:`plan_figures`), and the feet's resting landing poses of Eq. 11
 """
 from __future__ import annotations
 
-from collections.abc import Iterable
-from typing import TYPE_CHECKING
+from collections.abc import Iterable, Sequence
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control.planner import so3
 from rotation_control.planner.centroidal_model import (ANGULAR, COM, EXCURSION, LINEAR,
@@ -25,17 +26,22 @@ from rotation_control.planner.flight_spec import Body, FlightSpec, PoseEllipsoid
 
 if TYPE_CHECKING:
     from rotation_control.model import RobotModel
+    from rotation_control.model.contact_geometry import ContactGeometry
+    from rotation_control.planner.solution import TrajectorySolution
     from rotation_control.planner.takeoff import FlightPlan
 
+# (side, its foot box, the box's world placement pin.SE3) of :func:`feet_geometry`
+FootBox = tuple[str, 'ContactGeometry', Any]
 
-def feet_geometry(robot, q):
+
+def feet_geometry(robot: RobotModel, q: np.ndarray) -> list[FootBox]:
     """Per foot with box geometry, in the order of the config's ``feet``.
 
     (side, contact geometry, its world placement ``pin.SE3``) at configuration q.
     """
     import pinocchio as pin
     pin.forwardKinematics(robot.model, robot.data, q)
-    feet = []
+    feet: list[FootBox] = []
     for side, link in robot.feet.items():
         geometry = [c for c in robot.contacts if c.link == link and c.kind == 'box']
         if not geometry:
@@ -49,7 +55,7 @@ def feet_geometry(robot, q):
     return feet
 
 
-def support_centre(feet):
+def support_centre(feet: Sequence[FootBox]) -> np.ndarray:
     """Mean of the feet's box centres, on the ground (z = 0) [m], shape (3,)."""
     centre = np.mean([placement.translation for _, _, placement in feet], axis=0)
     centre[2] = 0.0
@@ -108,12 +114,12 @@ def leg_capacity(robot: RobotModel, pose_name: str) -> dict[str, dict]:
 G = 9.81  # m/s^2
 
 
-def _peak_vertical(solution):
+def _peak_vertical(solution: TrajectorySolution) -> float:
     forces = solution.forces(np.linspace(0, solution.problem.duration, 301))
     return float(forces[:, :, 2].sum(axis=1).max())
 
 
-def _rounded(v, digits=3):
+def _rounded(v: ArrayLike, digits: int = 3) -> list:
     return (np.round(np.asarray(v, dtype=float), digits) + 0.0).tolist()   # + 0.0: no '-0.0'
 
 

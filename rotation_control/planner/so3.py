@@ -7,19 +7,22 @@ no normality constraint (Appendix B). Functions named ``*_rows`` take 3-vectors 
 (see :mod:`rotation_control.planner.array_math`) and work on numpy and casadi alike; the others take
 numpy arrays of shape (3,) or (3, 3).
 """
-import numpy as np
+from __future__ import annotations
 
-from rotation_control.planner.array_math import NUMPY
+import numpy as np
+from numpy.typing import ArrayLike
+
+from rotation_control.planner.array_math import NUMPY, Array, Ops, Rows
 
 SMALL_ANGLE_SQ = 1e-2   # rad^2: below this, Taylor series (error < 1e-14) replace the closed forms
 
 
-def cross_rows(a, b):
+def cross_rows(a: Rows, b: Rows) -> Rows:
     """Cross product a x b of row-vectors (3 rows each)."""
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
-def _angle_coefficients(theta_sq, ops):
+def _angle_coefficients(theta_sq: Array, ops: Ops) -> tuple[Array, Array]:
     """sin(t)/t and (1 - cos t)/t^2 at t^2 = theta_sq, safe at 0."""
     small = theta_sq < SMALL_ANGLE_SQ
     safe_sq = ops.where(small, 1.0, theta_sq)
@@ -31,16 +34,17 @@ def _angle_coefficients(theta_sq, ops):
     return a, b
 
 
-def rotate_rows(rotvec, x, ops=NUMPY):
+def rotate_rows(rotvec: Rows, x: Rows, ops: Ops = NUMPY) -> Rows:
     """R(rotvec) x by Rodrigues' formula, row form."""
     theta_sq = rotvec[0] ** 2 + rotvec[1] ** 2 + rotvec[2] ** 2
     a, b = _angle_coefficients(theta_sq, ops)
     vx = cross_rows(rotvec, x)
     vvx = cross_rows(rotvec, vx)
-    return tuple(x[k] + a * vx[k] + b * vvx[k] for k in range(3))
+    return (x[0] + a * vx[0] + b * vvx[0], x[1] + a * vx[1] + b * vvx[1],
+            x[2] + a * vx[2] + b * vvx[2])
 
 
-def rate_map_rows(phi, omega, ops=NUMPY):
+def rate_map_rows(phi: Rows, omega: Rows, ops: Ops = NUMPY) -> Rows:
     """W(phi) omega: rotation-vector rate phi_dot for world-frame angular velocity omega (Eq. 9).
 
     With R = exp([phi]x) and R_dot = [omega]x R, phi_dot = J_l(phi)^-1 omega, where
@@ -59,25 +63,27 @@ def rate_map_rows(phi, omega, ops=NUMPY):
                   (1 - half * ops.cos(half) / ops.sin(half)) / safe_sq)
     px = cross_rows(phi, omega)
     ppx = cross_rows(phi, px)
-    return tuple(omega[k] - 0.5 * px[k] + c * ppx[k] for k in range(3))
+    return (omega[0] - 0.5 * px[0] + c * ppx[0], omega[1] - 0.5 * px[1] + c * ppx[1],
+            omega[2] - 0.5 * px[2] + c * ppx[2])
 
 
-def hat(w):
+def hat(w: ArrayLike) -> np.ndarray:
     """Skew matrix [w]x, shape (3, 3)."""
+    w = np.asarray(w)
     return np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
 
 
-def exp(rotvec):
+def exp(rotvec: ArrayLike) -> np.ndarray:
     """Rotation matrix of a rotation vector, shape (3, 3)."""
-    rotvec = np.asarray(rotvec, dtype=float)
-    a, b = _angle_coefficients(np.array(rotvec @ rotvec), NUMPY)
-    k = hat(rotvec)
+    v = np.asarray(rotvec, dtype=float)
+    a, b = _angle_coefficients(np.array(v @ v), NUMPY)
+    k = hat(v)
     return np.eye(3) + float(a) * k + float(b) * k @ k
 
 
-def log(R):
+def log(rotation: ArrayLike) -> np.ndarray:
     """Rotation vector of a rotation matrix, |result| <= pi, shape (3,)."""
-    R = np.asarray(R, dtype=float)
+    R = np.asarray(rotation, dtype=float)
     cos_t = (np.trace(R) - 1) / 2
     axis_sin = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / 2
     t = np.arctan2(np.linalg.norm(axis_sin), cos_t)   # accurate at 0 and pi, unlike arccos
@@ -94,11 +100,11 @@ def log(R):
     return axis * t
 
 
-def wrap(rotvec):
+def wrap(rotvec: ArrayLike) -> np.ndarray:
     """The rotation vector of the same rotation with |phi| <= pi."""
     return log(exp(rotvec))
 
 
-def angle_between(Ra, Rb):
+def angle_between(Ra: np.ndarray, Rb: np.ndarray) -> float:
     """Geodesic distance [rad] between two rotation matrices."""
     return float(np.linalg.norm(log(Ra.T @ Rb)))

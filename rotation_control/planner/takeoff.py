@@ -15,7 +15,7 @@ is in :meth:`FlightPlan.timeline`.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -43,17 +43,18 @@ def rest_state(body: Body, pose_name: str, support: ArrayLike) -> np.ndarray:
     return y
 
 
-def flight_schedule(spec, body, landing_radii):
+def flight_schedule(spec: FlightSpec, body: Body, landing_radii: ArrayLike) -> InertiaSchedule:
     """The flight's inertia schedule: take-off pose, tucked window, then `landing_radii`."""
     ref = spec.reference
     T = spec.durations['flight']
     takeoff = body.pose(ref['takeoff']['pose']).radii
     tuck = np.asarray(ref['tuck']['radii_scale'], dtype=float) * np.asarray(landing_radii)
     w0, w1 = ref['tuck']['window']
-    return InertiaSchedule([0.0, w0 * T, w1 * T, T], [takeoff, tuck, tuck, landing_radii])
+    return InertiaSchedule(np.array([0.0, w0 * T, w1 * T, T]),
+                           np.array([takeoff, tuck, tuck, landing_radii], dtype=float))
 
 
-def reference_touchdown(spec, body):
+def reference_touchdown(spec: FlightSpec, body: Body) -> np.ndarray:
     """The reference touch-down state: ballistic from a reference lift-off consistent with it.
 
     The lift-off CM velocity lands the CM on the touch-down CM after the flight time; the angular
@@ -80,7 +81,9 @@ def reference_touchdown(spec, body):
     return integrate_flight(y, T, schedule, m, known='takeoff').landing
 
 
-def contact_stage(spec, body, stage, y_start, y_end, start_weight, support):
+def contact_stage(spec: FlightSpec, body: Body, stage: str, y_start: np.ndarray,
+                  y_end: np.ndarray, start_weight: float | np.ndarray,
+                  support: ArrayLike) -> TrajectoryProblem:
     """The Eq. 10 problem of a contact stage from y_start to y_end on the support centre [m]."""
     steps, T = spec.steps[stage], spec.durations[stage]
     w = spec.weights
@@ -96,13 +99,18 @@ def contact_stage(spec, body, stage, y_start, y_end, start_weight, support):
         support=np.asarray(support, dtype=float), com_distance=spec.com_distance,
         integrator=spec.integrator, force_weight=float(w['force']),
         radii_rate_weight=float(w['radii_rate']), rotation_rate_weight=float(w['rotation_rate']),
-        **{k: int(v) for k, v in spec.splines.items()})
+        **_spline_points(spec.splines))
+
+
+def _spline_points(splines: dict[str, Any]) -> dict[str, Any]:
+    """The stage's B-spline control point counts (config ``splines``), as keyword arguments."""
+    return {k: int(v) for k, v in splines.items()}
 
 
 FEASIBILITY = 1e-4   # largest dynamics defect / limit violation accepted from a solver
 
 
-def checked(solution, stage):
+def checked(solution: TrajectorySolution, stage: str) -> TrajectorySolution:
     """Return `solution` if it satisfies Eq. 10's constraints, else raise PlanningError.
 
     The error names the stage, the solver's status and the residuals, and carries the solution

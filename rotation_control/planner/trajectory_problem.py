@@ -12,19 +12,28 @@ then the B-spline control points of the contact forces (pf points of 3n forces),
 Friction is imposed on the force control points: by the B-spline's convex-hull property the force
 then lies in the (convex) pyramid at every t, not only at the knots.
 """
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import cast
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control.errors import PlanningError
-from rotation_control.planner.array_math import NUMPY
+from rotation_control.planner.array_math import NUMPY, Array, CasadiBackend, Ops
 from rotation_control.planner.bspline import UniformCubicBSpline
 from rotation_control.planner.centroidal_model import COM, GRAVITY, STATE_SIZE, state_rate
 
 INTEGRATORS = ('hermite_simpson', 'rk4', 'euler')
 
 
-def combine_stages(stages):
+# y_dot of the states Yk (18, K) under forces (3n, K), e_dot (3, K) and v_dot (3, K)
+RateFunction = Callable[[Array, Array, Array, Array], Array]
+
+
+def combine_stages(stages: Sequence[Array]) -> Array:
     """The step's mean slope from stage derivatives: RK4's (k1 + 2 k2 + 2 k3 + k4) / 6, or k1."""
     if len(stages) == 1:
         return stages[0]
@@ -68,11 +77,11 @@ class TrajectoryProblem:
     radii_rate_weight: float = 1.0
     rotation_rate_weight: float = 0.1
     support: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    com_distance: tuple | None = None
+    com_distance: tuple[float, float] | None = None
     integrator: str = 'hermite_simpson'
     gravity: np.ndarray = field(default_factory=lambda: GRAVITY.copy())
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         self.contact_points = np.asarray(self.contact_points, dtype=float).reshape(-1, 3)
         self.reference = np.asarray(self.reference, dtype=float)
         self.state_weights = np.asarray(self.state_weights, dtype=float)
@@ -107,28 +116,31 @@ class TrajectoryProblem:
 
     # -- layout ---------------------------------------------------------------------------------
     @property
-    def step(self):
+    def step(self) -> float:
         """Integration step h = T / m [s]."""
         return self.duration / self.n_steps
 
     @property
-    def n_contacts(self):
+    def n_contacts(self) -> int:
         """Number n of contact points."""
         return self.contact_points.shape[0]
 
     @property
-    def sizes(self):
+    def sizes(self) -> tuple[int, int, int, int]:
         """Lengths of the blocks of x: states, force, radii-rate and rotation-rate points."""
         return (STATE_SIZE * (self.n_steps + 1), 3 * self.n_contacts * self.force_points,
                 3 * self.radii_points, 3 * self.rotation_points)
 
     @property
-    def n_variables(self):
+    def n_variables(self) -> int:
         """Length of x."""
         return sum(self.sizes)
 
-    def split(self, x, ops=NUMPY):
-        """(Y, Uf, Ue, Uv) as column matrices: Y (18, m+1), Uf (3n, pf), Ue (3, pe), Uv (3, pv)."""
+    def split(self, x: Array, ops: Ops = NUMPY) -> tuple[Array, Array, Array, Array]:
+        """(Y, Uf, Ue, Uv) as column matrices: Y (18, m+1), Uf (3n, pf), Ue (3, pe), Uv (3, pv).
+
+        Uf is None for a problem without contacts.
+        """
         a, b, c, _ = self.sizes
         Y = ops.columns(x[:a], STATE_SIZE, self.n_steps + 1)
         Uf = ops.columns(x[a:a + b], 3 * self.n_contacts, self.force_points) if b else None
@@ -136,7 +148,8 @@ class TrajectoryProblem:
         Uv = ops.columns(x[a + b + c:], 3, self.rotation_points)
         return Y, Uf, Ue, Uv
 
-    def join(self, Y, Uf, Ue, Uv):
+    def join(self, Y: np.ndarray, Uf: np.ndarray | None, Ue: np.ndarray, Uv: np.ndarray
+             ) -> np.ndarray:
         """x from the column matrices of :meth:`split` (numpy)."""
         parts = [NUMPY.flat(Y), NUMPY.flat(Ue), NUMPY.flat(Uv)]
         if self.n_contacts:
@@ -144,7 +157,8 @@ class TrajectoryProblem:
         return np.concatenate(parts)
 
     # -- the three parts of Eq. 10 --------------------------------------------------------------
-    def _rate(self, Yk, controls, when, ops, rate):
+    def _rate(self, Yk: Array, controls: tuple[Array, Array, Array], when: str, ops: Ops,
+              rate: RateFunction) -> Array:
         Uf, Ue, Uv = controls
         if self.n_contacts:
             forces = ops.matmul(Uf, self._bases[('force', when)])
@@ -153,14 +167,15 @@ class TrajectoryProblem:
         return rate(Yk, forces, ops.matmul(Ue, self._bases[('radii', when)]),
                     ops.matmul(Uv, self._bases[('rotation', when)]))
 
-    def _model(self, ops, contact_points):
+    def _model(self, ops: Ops, contact_points: Array | None) -> RateFunction:
         cp = self.contact_points if contact_points is None else contact_points
 
-        def rate(Yk, forces, e_dot, v_dot):
+        def rate(Yk: Array, forces: Array, e_dot: Array, v_dot: Array) -> Array:
             return state_rate(Yk, forces, cp, e_dot, v_dot, self.mass, self.gravity, ops)
         return rate
 
-    def stage_rates(self, x, ops=NUMPY, contact_points=None):
+    def stage_rates(self, x: Array, ops: Ops = NUMPY, contact_points: Array | None = None
+                    ) -> tuple[Array, ...]:
         """RK4's stage derivatives (k1, k2, k3, k4), each shape (18, m); (k1,) for Euler."""
         rate = self._model(ops, contact_points)
         Y, Uf, Ue, Uv = self.split(x, ops)
@@ -174,7 +189,7 @@ class TrajectoryProblem:
         k4 = self._rate(Y0 + h * k3, u, 'end', ops, rate)
         return k1, k2, k3, k4
 
-    def knot_rate(self, x, ops=NUMPY, contact_points=None):
+    def knot_rate(self, x: Array, ops: Ops = NUMPY, contact_points: Array | None = None) -> Array:
         """Eq. 9 at the knots, y_dot_j, shape (18, m + 1)."""
         cp = self.contact_points if contact_points is None else contact_points
         Y, Uf, Ue, Uv = self.split(x, ops)
@@ -184,13 +199,14 @@ class TrajectoryProblem:
                           ops.matmul(Uv, self._knot_basis['rotation']), self.mass, self.gravity,
                           ops)
 
-    def hermite_simpson_midpoints(self, x, ops=NUMPY, contact_points=None):
+    def hermite_simpson_midpoints(self, x: Array, ops: Ops = NUMPY,
+                                  contact_points: Array | None = None) -> tuple[Array, Array]:
         """(y_mid (18, m), y_dot at the knots): y_mid = (y_j + y_j+1) / 2 + h (f_j - f_j+1) / 8."""
         Y = self.split(x, ops)[0]
         F = self.knot_rate(x, ops, contact_points)
         return (Y[:, :-1] + Y[:, 1:]) / 2 + (self.step / 8) * (F[:, :-1] - F[:, 1:]), F
 
-    def defects(self, x, ops=NUMPY, contact_points=None):
+    def defects(self, x: Array, ops: Ops = NUMPY, contact_points: Array | None = None) -> Array:
         """Dynamics residuals y_{j+1} - step(y_j), length 18 m (zero for a feasible x).
 
         With numpy, x of shape (n, P) evaluates P decision vectors at once (shape (18 m, P)).
@@ -205,11 +221,11 @@ class TrajectoryProblem:
         return ops.flat(Y[:, 1:] - Y[:, :-1] - self.step * combine_stages(
             self.stage_rates(x, ops, contact_points)))
 
-    def limits(self, x, ops=NUMPY, support=None):
+    def limits(self, x: Array, ops: Ops = NUMPY, support: Array | None = None) -> Array:
         """Inequality residuals g(x) <= 0: friction on force control points, then CM distance."""
         s = self.support if support is None else support
         Y, Uf, _, _ = self.split(x, ops)
-        parts = []
+        parts: list[Array] = []
         mu = self.friction
         for i in range(self.n_contacts):
             fx, fy, fz = (Uf[3 * i + k, :] for k in range(3))
@@ -222,7 +238,8 @@ class TrajectoryProblem:
             return np.zeros(0)
         return ops.concat_rows(parts)
 
-    def objective_residuals(self, x, ops=NUMPY, reference=None, sqrt_weights=None):
+    def objective_residuals(self, x: Array, ops: Ops = NUMPY, reference: Array | None = None,
+                            sqrt_weights: Array | None = None) -> Array:
         """r(x) with objective 1/2 |r|^2: weighted state tracking, then controls towards zero."""
         ref = self.reference if reference is None else reference
         w = np.sqrt(self.state_weights) if sqrt_weights is None else sqrt_weights
@@ -240,11 +257,11 @@ class TrajectoryProblem:
         if ops is NUMPY:
             controls = weights.reshape((-1,) + (1,) * (np.ndim(x) - 1)) * x[a:]
         else:
-            controls = x[a:] * ops.ca.DM(weights)
+            controls = x[a:] * cast(CasadiBackend, ops).ca.DM(weights)
         return ops.concat([tracking, controls])
 
     # -- helpers for solvers and checks ---------------------------------------------------------
-    def initial_guess(self):
+    def initial_guess(self) -> np.ndarray:
         """x with y = reference, forces carrying the weight equally, and zero inertia rates."""
         Y = self.reference.T.copy()
         Uf = np.zeros((3 * self.n_contacts, self.force_points))
@@ -253,18 +270,18 @@ class TrajectoryProblem:
         return self.join(Y, Uf, np.zeros((3, self.radii_points)),
                          np.zeros((3, self.rotation_points)))
 
-    def controls_at(self, x, t):
+    def controls_at(self, x: ArrayLike, t: ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(forces (3n, K), radii rate (3, K), rotation rate (3, K)) at times t [s]."""
         _, Uf, Ue, Uv = self.split(np.asarray(x, dtype=float))
-        t = np.atleast_1d(t)
-        forces = (Uf @ self.splines['force'].basis(t).T if self.n_contacts
-                  else np.zeros((0, t.size)))
-        return (forces, Ue @ self.splines['radii'].basis(t).T,
-                Uv @ self.splines['rotation'].basis(t).T)
+        times = np.atleast_1d(t)
+        forces = (Uf @ self.splines['force'].basis(times).T if self.n_contacts
+                  else np.zeros((0, times.size)))
+        return (forces, Ue @ self.splines['radii'].basis(times).T,
+                Uv @ self.splines['rotation'].basis(times).T)
 
-    def rate_at(self, x, t, y):
+    def rate_at(self, x: ArrayLike, t: float, y: ArrayLike) -> np.ndarray:
         """y_dot, shape (18,), of the continuous dynamics (Eq. 9) at time t [s] and state y."""
         f, e_dot, v_dot = self.controls_at(x, [t])
-        y = np.asarray(y, dtype=float)[:, None]
-        return state_rate(y, f, self.contact_points, e_dot, v_dot,
+        state = np.asarray(y, dtype=float)[:, None]
+        return state_rate(state, f, self.contact_points, e_dot, v_dot,
                           self.mass, self.gravity)[:, 0]
