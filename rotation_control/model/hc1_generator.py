@@ -125,9 +125,9 @@ class _Writer:
                 f'      <inertia ixx="{ixx:.6g}" ixy="0" ixz="0" iyy="{iyy:.6g}" iyz="0" '
                 f'izz="{izz:.6g}"/>\n    </inertial>\n')
 
-    def link(self, name: str, segment: str, mass: float, com: Iterable[float], diag: Sequence[float],
-             shapes: Sequence[Shape] = (), visuals: Sequence[tuple[str, Iterable[float], Any]] = ()
-             ) -> None:
+    def link(self, name: str, segment: str, mass: float, com: Iterable[float],
+             diag: Sequence[float], shapes: Sequence[Shape] = (),
+             visuals: Sequence[tuple[str, Iterable[float], Any]] = ()) -> None:
         self.links[name] = segment
         text = f'  <link name="{name}">\n' + self.inertial(mass, com, diag)
         for kind, xyz, size, cname in shapes:
@@ -141,7 +141,8 @@ class _Writer:
                      f'      <geometry>{_geometry(kind, size)}</geometry>\n    </visual>\n')
         self.parts.append(text + '  </link>\n')
 
-    def joint(self, name: str, parent: str, child: str, xyz: Iterable[float], axis: Iterable[float]) -> None:
+    def joint(self, name: str, parent: str, child: str, xyz: Iterable[float],
+              axis: Iterable[float]) -> None:
         lower, upper = joint_limit(self.body, name)
         self.parts.append(
             f'  <joint name="{name}" type="revolute">\n'

@@ -84,9 +84,9 @@ def angular_velocity(y: ArrayLike, mass: float) -> np.ndarray:
     return np.array(out)
 
 
-def make_state(mass: float, com: ArrayLike, inertia: ArrayLike, com_velocity: ArrayLike = (0, 0, 0),
-               angular_velocity: ArrayLike = (0, 0, 0), excursion: ArrayLike = (0, 0, 0)
-               ) -> np.ndarray:
+def make_state(mass: float, com: ArrayLike, inertia: ArrayLike,
+               com_velocity: ArrayLike = (0, 0, 0), angular_velocity: ArrayLike = (0, 0, 0),
+               excursion: ArrayLike = (0, 0, 0)) -> np.ndarray:
     """State y, shape (18,), from CM [m], inertia about the CM [kg m^2] and velocities.
 
     Raises PlanningError (from :func:`ellipsoid_from_inertia`) for a non-physical inertia.

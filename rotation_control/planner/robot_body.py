@@ -30,8 +30,8 @@ if TYPE_CHECKING:
     from rotation_control.planner.solution import TrajectorySolution
     from rotation_control.planner.takeoff import FlightPlan
 
-# (side, its foot box, the box's world placement pin.SE3) of :func:`feet_geometry`
-FootBox = tuple[str, 'ContactGeometry', Any]
+    # (side, its foot box, the box's world placement pin.SE3) of :func:`feet_geometry`
+    FootBox = tuple[str, ContactGeometry, Any]
 
 
 def feet_geometry(robot: RobotModel, q: np.ndarray) -> list[FootBox]:
