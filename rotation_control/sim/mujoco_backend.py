@@ -9,7 +9,11 @@ State conversion to pinocchio conventions (tested against pinocchio in test_mujo
         frame, joint rates) -> v = (R^T v_world, w_base, joint rates).
 MuJoCo's own warnings (bad qacc, which make it reset the state silently) raise SimulationError.
 """
+from __future__ import annotations
+
 import math
+from collections.abc import Callable
+from typing import TYPE_CHECKING, Any
 
 import mujoco
 import numpy as np
@@ -19,6 +23,11 @@ from rotation_control.errors import SimulationError
 from rotation_control.sim.backend_interface import (DEFAULT_CONTROL_DT, ContactForces,
                                                     SimBackend, SimState, actuator_torque)
 from rotation_control.sim.mujoco_scene import FREE_JOINT, build_spec, compile_spec
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    from rotation_control.model import RobotModel
 
 WATCHED_WARNINGS = ('mjWARN_BADQACC', 'mjWARN_BADQPOS', 'mjWARN_BADQVEL', 'mjWARN_BADCTRL',
                     'mjWARN_CONTACTFULL', 'mjWARN_CNSTRFULL')
@@ -35,7 +44,8 @@ class MujocoBackend(SimBackend):
         spec: an ``MjSpec`` to use instead of :func:`build_spec` (custom scenes).
     """
 
-    def __init__(self, robot, control_dt=DEFAULT_CONTROL_DT, max_physics_dt=0.002, spec=None):
+    def __init__(self, robot: RobotModel, control_dt: float = DEFAULT_CONTROL_DT,
+                 max_physics_dt: float = 0.002, spec: Any = None) -> None:
         super().__init__(robot, control_dt)
         self.substeps = max(1, math.ceil(control_dt / max_physics_dt - 1e-9))
         self.physics_dt = control_dt / self.substeps
@@ -53,12 +63,12 @@ class MujocoBackend(SimBackend):
         self._geom_ids = np.array([self.model.geom(name).id for name in robot.contact_names],
                                   dtype=int)
         self._geom_to_contact = {int(g): k for k, g in enumerate(self._geom_ids)}
-        self._body_of_link = {}
+        self._body_of_link: dict[str, int] = {}
         self._warnings = np.zeros(len(WATCHED_WARNINGS), dtype=int)
         self.reset(robot.configuration(np.zeros(robot.na)))
 
     # -- conversions ---------------------------------------------------------------------------
-    def qpos_from_q(self, q):
+    def qpos_from_q(self, q: np.ndarray) -> np.ndarray:
         """MuJoCo qpos from a pinocchio configuration q."""
         qpos = self.model.qpos0.copy()
         a = self._qpos0
@@ -68,7 +78,7 @@ class MujocoBackend(SimBackend):
         qpos[self._qpos_idx] = q[7:]
         return qpos
 
-    def qvel_from_v(self, q, v):
+    def qvel_from_v(self, q: np.ndarray, v: np.ndarray) -> np.ndarray:
         """MuJoCo qvel from pinocchio (q, v)."""
         qvel = np.zeros(self.model.nv)
         rot = _rotation_xyzw(q[3:7])
@@ -78,20 +88,20 @@ class MujocoBackend(SimBackend):
         qvel[self._qvel_idx] = v[6:]
         return qvel
 
-    def q_from_qpos(self, qpos):
+    def q_from_qpos(self, qpos: np.ndarray) -> np.ndarray:
         """Pinocchio configuration q from MuJoCo qpos (quaternion normalised)."""
         a = self._qpos0
         quat_wxyz = qpos[a + 3:a + 7] / np.linalg.norm(qpos[a + 3:a + 7])
         return np.concatenate([qpos[a:a + 3], quat_wxyz[1:], quat_wxyz[:1], qpos[self._qpos_idx]])
 
-    def v_from_qvel(self, q, qvel):
+    def v_from_qvel(self, q: np.ndarray, qvel: np.ndarray) -> np.ndarray:
         """Pinocchio velocity v from MuJoCo qvel at configuration q."""
         rot = _rotation_xyzw(q[3:7])
         a = self._qvel0
         return np.concatenate([rot.T @ qvel[a:a + 3], qvel[a + 3:a + 6], qvel[self._qvel_idx]])
 
     # -- SimBackend ----------------------------------------------------------------------------
-    def reset(self, q, v=None, t=0.0):
+    def reset(self, q: np.ndarray, v: np.ndarray | None = None, t: float = 0.0) -> None:
         """Set the state to (q, v) at time t and run forward kinematics."""
         q = np.asarray(q, dtype=float)
         v = np.zeros(self.robot.nv) if v is None else np.asarray(v, dtype=float)
@@ -105,7 +115,8 @@ class MujocoBackend(SimBackend):
         self._warnings[:] = self._warning_counts()
         self._applied = np.zeros(self.robot.na)
 
-    def step(self, tau, feedback=None):
+    def step(self, tau: np.ndarray,
+             feedback: Callable[[np.ndarray, np.ndarray], ArrayLike] | None = None) -> None:
         """Hold the torque command `tau` [N m] for one control period.
 
         The command (whole counts within the command range, :func:`actuator_torque`) goes through
@@ -141,19 +152,19 @@ class MujocoBackend(SimBackend):
         self._raise_on_warning()
         self.data.xfrc_applied[:] = 0.0
 
-    def state(self):
+    def state(self) -> SimState:
         """Current state in pinocchio conventions."""
         q = self.q_from_qpos(self.data.qpos)
         return SimState(t=float(self.data.time), q=q, v=self.v_from_qvel(q, self.data.qvel))
 
-    def applied_torque(self):
+    def applied_torque(self) -> np.ndarray:
         """Joint torques [N m] the actuators gave in the last step (through the envelope).
 
         Mean over its physics substeps, shape (na,).
         """
         return self._applied.copy()
 
-    def contact_forces(self):
+    def contact_forces(self) -> ContactForces:
         """World-frame force on each candidate contact geometry from the environment."""
         forces = np.zeros((len(self._geom_ids), 3))
         wrench = np.zeros(6)
@@ -171,17 +182,17 @@ class MujocoBackend(SimBackend):
                 forces[k1] -= f_world
         return ContactForces(names=self.robot.contact_names, forces=forces)
 
-    def apply_impulse(self, link, impulse):
+    def apply_impulse(self, link: str, impulse: np.ndarray) -> None:
         """Apply a world-frame impulse [N s] at the CM of `link`, spread over the next control period."""
         body = self.model.body(link).id
         self.data.xfrc_applied[body, :3] = np.asarray(impulse, dtype=float) / self.control_dt
 
     # -- checks --------------------------------------------------------------------------------
-    def _warning_counts(self):
+    def _warning_counts(self) -> np.ndarray:
         warning = self.data.warning
         return np.array([warning[i].number for i in _WATCHED_INDICES])
 
-    def _raise_on_warning(self):
+    def _raise_on_warning(self) -> None:
         counts = self._warning_counts()
         new = np.flatnonzero(counts > self._warnings)
         if new.size:
@@ -194,10 +205,10 @@ class MujocoBackend(SimBackend):
             raise SimulationError(f'MuJoCo produced a non-finite acceleration at t = {self.data.time:.4f} s')
 
 
-def _rotation_xyzw(quat_xyzw):
+def _rotation_xyzw(quat_xyzw: ArrayLike) -> np.ndarray:
     return pin.Quaternion(np.asarray(quat_xyzw, dtype=float)).normalized().matrix()
 
 
-def _check_finite(what, array):
+def _check_finite(what: str, array: ArrayLike) -> None:
     if not np.all(np.isfinite(array)):
         raise SimulationError(f'{what} contains NaN or inf: {np.asarray(array)}')

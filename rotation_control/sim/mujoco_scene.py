@@ -9,18 +9,29 @@ command range (URDF effort, or a Dynamixel's Current Limit) as its control range
 between the robot and the environment (no self-collision, as in
 the LCP simulator); every geom gets the robot config's friction coefficient.
 """
+from __future__ import annotations
+
 import re
 import xml.etree.ElementTree as ET
+from typing import TYPE_CHECKING, Any
 
 import mujoco
 import numpy as np
 
 from rotation_control.errors import ModelError
 
+if TYPE_CHECKING:
+    from rotation_control.model import RobotModel
+    from rotation_control.sim.terrain import Terrain
+
+# mujoco's MjSpec and MjModel (the mujoco package ships no type information)
+MjSpec = Any
+MjModel = Any
+
 FREE_JOINT = 'root_joint'
 
 
-def _with_floating_root(urdf_text, root_link):
+def _with_floating_root(urdf_text: str, root_link: str) -> str:
     world = ('<link name="world"/>'
              f'<joint name="{FREE_JOINT}" type="floating"><parent link="world"/>'
              f'<child link="{root_link}"/></joint>')
@@ -34,7 +45,8 @@ def _with_floating_root(urdf_text, root_link):
     return text
 
 
-def build_spec(robot, physics_dt=0.002, ground=True, terrain=None):
+def build_spec(robot: RobotModel, physics_dt: float = 0.002, ground: bool = True,
+               terrain: Terrain | None = None) -> MjSpec:
     """Return an ``mujoco.MjSpec`` of `robot` on a ground plane.
 
     Args:
@@ -85,12 +97,12 @@ def build_spec(robot, physics_dt=0.002, ground=True, terrain=None):
     return spec
 
 
-def _one_line(exc):
+def _one_line(exc: BaseException) -> str:
     """An exception's message on one line (MuJoCo's span several)."""
     return ' '.join(str(exc).split())
 
 
-def _unique_collision_names(urdf_text, robot):
+def _unique_collision_names(urdf_text: str, robot: RobotModel) -> str:
     """The URDF text with each <collision> named as the robot model names it.
 
     MuJoCo warns on stderr about a repeated name and leaves that geom unnamed.
@@ -104,7 +116,7 @@ def _unique_collision_names(urdf_text, robot):
     return ET.tostring(root, encoding='unicode')
 
 
-def _name_collision_geoms(spec, robot):
+def _name_collision_geoms(spec: MjSpec, robot: RobotModel) -> None:
     """Give each link's geoms the robot model's collision names, in URDF order.
 
     MuJoCo leaves an unnamed <collision> unnamed and keeps a repeated name, which would not
@@ -122,7 +134,7 @@ def _name_collision_geoms(spec, robot):
             geom.name = name
 
 
-def compile_spec(spec, robot):
+def compile_spec(spec: MjSpec, robot: RobotModel) -> MjModel:
     """``spec.compile()``, with a MuJoCo compile error as a ModelError naming the URDF.
 
     Such errors are a mesh it cannot read or a degenerate inertia.
@@ -135,7 +147,7 @@ def compile_spec(spec, robot):
                          'with mass to have a positive-definite inertia') from None
 
 
-def add_ground(spec, friction, name='ground'):
+def add_ground(spec: MjSpec, friction: float, name: str = 'ground') -> None:
     """Add the plane z = 0 with a checker texture, colliding with the robot."""
     spec.add_texture(name='sky', type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
                      builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, width=256, height=256,
@@ -153,7 +165,7 @@ def add_ground(spec, friction, name='ground'):
                             friction=[friction, 0.005, 0.0001])
 
 
-def _add_visuals(spec, robot):
+def _add_visuals(spec: MjSpec, robot: RobotModel) -> None:
     spec.visual.headlight.ambient = [0.4, 0.4, 0.4]
     spec.visual.headlight.diffuse = [0.6, 0.6, 0.6]
     spec.visual.global_.offwidth = 1280

@@ -13,14 +13,21 @@ with these items; :func:`add_to_mujoco_spec` adds the same items to a MuJoCo sce
 backends see the same world. The constructors at the bottom build the scenes the tests and
 benchmarks use.
 """
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from typing import Any, TypeVar, Union
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control.errors import ConfigError
 
+_Item = TypeVar('_Item')
 
-def _vec(value, n, what):
+
+def _vec(value: ArrayLike, n: int, what: str) -> np.ndarray:
     a = np.array(value, dtype=float).reshape(-1)
     if a.shape != (n,) or not np.all(np.isfinite(a)):
         raise ConfigError(f'{what} must be {n} finite numbers, got {value!r}')
@@ -34,7 +41,7 @@ class Plane:
     normal: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
     offset: float = 0.0  # [m]
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         n = _vec(self.normal, 3, 'plane normal')
         if np.linalg.norm(n) < 1e-9:
             raise ConfigError('plane normal must not be zero')
@@ -50,7 +57,7 @@ class Box:
     half_extents: np.ndarray
     rotation: np.ndarray = field(default_factory=lambda: np.eye(3))
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         object.__setattr__(self, 'center', _vec(self.center, 3, 'box centre'))
         half = _vec(self.half_extents, 3, 'box half extents')
         if np.any(half <= 0):
@@ -79,7 +86,7 @@ class Heightfield:
     heights: np.ndarray
     base: float = 0.05
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         object.__setattr__(self, 'center', _vec(self.center, 2, 'heightfield centre'))
         object.__setattr__(self, 'half_size', _vec(self.half_size, 2, 'heightfield half size'))
         h = np.array(self.heights, dtype=float)
@@ -88,12 +95,12 @@ class Heightfield:
         object.__setattr__(self, 'heights', h)
 
     @property
-    def spacing(self):
+    def spacing(self) -> np.ndarray:
         """Grid spacing (dx, dy) [m]."""
         ny, nx = self.heights.shape
         return 2.0 * self.half_size / np.array([nx - 1, ny - 1])
 
-    def height_at(self, x, y, outside=0.0):
+    def height_at(self, x: float, y: float, outside: float = 0.0) -> float:
         """Bilinear surface height [m] at (x, y); `outside` outside the grid."""
         ny, nx = self.heights.shape
         gx, gy = (np.array([x, y]) - self.center + self.half_size) / self.spacing
@@ -110,21 +117,21 @@ class Heightfield:
 class Terrain:
     """The solid items of a scene; ``name`` labels benchmarks and logs."""
 
-    items: tuple
+    items: tuple[TerrainItem, ...]
     name: str = 'terrain'
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         items = tuple(self.items)
         for item in items:
             if not isinstance(item, (Plane, Box, Heightfield)):
                 raise ConfigError(f'terrain item {item!r} is not a Plane, Box or Heightfield')
         object.__setattr__(self, 'items', items)
 
-    def of_kind(self, kind):
+    def of_kind(self, kind: type[_Item]) -> tuple[_Item, ...]:
         """Items of one class, in order."""
         return tuple(item for item in self.items if isinstance(item, kind))
 
-    def surface_height(self, x, y):
+    def surface_height(self, x: float, y: float) -> float:
         """Height [m] of the highest solid surface above (x, y) (a vertical line from above).
 
         -inf where no item lies under it (beyond a heightfield, beside a box, no plane).
@@ -132,7 +139,10 @@ class Terrain:
         return max((_item_height(item, x, y) for item in self.items), default=-np.inf)
 
 
-def _item_height(item, x, y):
+TerrainItem = Union[Plane, Box, Heightfield]
+
+
+def _item_height(item: TerrainItem, x: float, y: float) -> float:
     """Top of one terrain item on the vertical line through (x, y) [m], or -inf."""
     if isinstance(item, Plane):
         nx, ny, nz = item.normal
@@ -156,44 +166,49 @@ def _item_height(item, x, y):
 
 
 # -- scenes ---------------------------------------------------------------------------------------
-def flat():
+def flat() -> Terrain:
     """The ground plane z = 0."""
     return Terrain((Plane(),), name='flat')
 
 
-def slope(angle):
+def slope(angle: float) -> Terrain:
     """An infinite incline through the origin rising along +x by `angle` [rad]."""
-    return Terrain((Plane(normal=(-np.sin(angle), 0.0, np.cos(angle))),),
+    return Terrain((Plane(normal=np.array([-np.sin(angle), 0.0, np.cos(angle)])),),
                    name=f'slope_{angle:.3f}')
 
 
-def platform(height, x_range=(-0.5, 0.5), y_range=(-0.5, 0.5), ground=True):
+def platform(height: float, x_range: tuple[float, float] = (-0.5, 0.5),
+             y_range: tuple[float, float] = (-0.5, 0.5), ground: bool = True) -> Terrain:
     """A raised platform with its top at `height` [m] over x_range, y_range; ground z = 0 below."""
     lo, hi = np.array([x_range[0], y_range[0]]), np.array([x_range[1], y_range[1]])
     center = np.array([*(lo + hi) / 2, height / 2])
-    box = Box(center=center, half_extents=[*(hi - lo) / 2, height / 2])
+    box = Box(center=center, half_extents=np.array([*(hi - lo) / 2, height / 2]))
     return Terrain(((Plane(),) if ground else ()) + (box,), name=f'platform_{height:.3f}')
 
 
-def steps(heights, depth=0.3, width=1.0, x0=0.3):
+def steps(heights: Iterable[float], depth: float = 0.3, width: float = 1.0,
+          x0: float = 0.3) -> Terrain:
     """Ground and a row of boxes of the given heights [m], each `depth` long along +x from x0."""
-    boxes = tuple(Box(center=[x0 + (i + 0.5) * depth, 0.0, h / 2],
-                      half_extents=[depth / 2, width / 2, h / 2])
+    boxes = tuple(Box(center=np.array([x0 + (i + 0.5) * depth, 0.0, h / 2]),
+                      half_extents=np.array([depth / 2, width / 2, h / 2]))
                   for i, h in enumerate(heights) if h > 0)
     return Terrain((Plane(),) + boxes, name='steps')
 
 
-def bumpy(amplitude=0.02, wavelength=0.4, half_size=1.0, cells=40):
+def bumpy(amplitude: float = 0.02, wavelength: float = 0.4, half_size: float = 1.0,
+          cells: int = 40) -> Terrain:
     """Bumps sin(kx) sin(ky) of peak-to-peak `amplitude` [m] over a square; ground around."""
     xs = np.linspace(-half_size, half_size, cells + 1)
     k = 2 * np.pi / wavelength
     heights = 0.5 * amplitude * (1 + np.outer(np.sin(k * xs), np.sin(k * xs)))
-    field_ = Heightfield(center=[0.0, 0.0], half_size=[half_size, half_size], heights=heights)
+    field_ = Heightfield(center=np.array([0.0, 0.0]), half_size=np.array([half_size, half_size]),
+                         heights=heights)
     return Terrain((Plane(offset=0.0), field_), name='bumpy')
 
 
-def random_heightfield(amplitude, wavelength, seed, center=(0.0, 0.0), half_size=None,
-                       waves=16):
+def random_heightfield(amplitude: float, wavelength: float, seed: int | Sequence[int],
+                       center: ArrayLike = (0.0, 0.0), half_size: ArrayLike | None = None,
+                       waves: int = 16) -> Terrain:
     """Seeded uneven ground: heights within +-`amplitude` [m] about z = 0, of one `wavelength`.
 
     The surface is a sum of `waves` plane waves of the given wavelength [m], each with a random
@@ -205,7 +220,7 @@ def random_heightfield(amplitude, wavelength, seed, center=(0.0, 0.0), half_size
     Args:
         amplitude: peak height [m] above and below z = 0, >= 0.
         wavelength: [m], > 0.
-        seed: integer seed of the directions and phases.
+        seed: integer seed (or seed sequence) of the directions and phases.
         center: (x, y) of the grid's centre [m].
         half_size: (half length along x, along y) [m].
         waves: number of plane waves summed.
@@ -222,13 +237,13 @@ def random_heightfield(amplitude, wavelength, seed, center=(0.0, 0.0), half_size
     surface = sum(np.cos(k * (np.cos(a) * gx + np.sin(a) * gy) + p) for a, p in zip(angle, phase))
     peak = np.abs(surface).max()
     heights = amplitude * surface / peak if peak > 0 else np.zeros_like(surface)
-    field_ = Heightfield(center=center, half_size=half, heights=heights)
+    field_ = Heightfield(center=np.asarray(center, dtype=float), half_size=half, heights=heights)
     return Terrain((Plane(offset=float(heights.min())), field_),
                    name=f'heightfield_{amplitude:g}_{wavelength:g}_{seed}')
 
 
 # -- MuJoCo -----------------------------------------------------------------------------------
-def _quat_z_to(normal):
+def _quat_z_to(normal: np.ndarray) -> np.ndarray:
     """Quaternion (w, x, y, z) rotating +z onto `normal`."""
     z = np.array([0.0, 0.0, 1.0])
     axis = np.cross(z, normal)
@@ -239,14 +254,14 @@ def _quat_z_to(normal):
     return np.concatenate([[np.cos(angle / 2)], np.sin(angle / 2) * axis / s])
 
 
-def _quat_of_matrix(rot):
+def _quat_of_matrix(rot: ArrayLike) -> np.ndarray:
     import mujoco
     quat = np.zeros(4)
     mujoco.mju_mat2Quat(quat, np.asarray(rot, dtype=float).reshape(-1))
     return quat
 
 
-def add_to_mujoco_spec(spec, terrain, friction):
+def add_to_mujoco_spec(spec: Any, terrain: Terrain, friction: float) -> Any:
     """Add the items of `terrain` to an ``mujoco.MjSpec``: static geoms touching the robot."""
     import mujoco
     fr = [friction, 0.005, 0.0001]

@@ -24,12 +24,22 @@ a limb or the trunk, which the corners alone miss.
 Limits (stated): terrain box corners are not tested against robot boxes (an edge through the
 corner is), the heightfield has no edges and is bilinear per cell (MuJoCo's: two triangles).
 """
+from __future__ import annotations
+
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rotation_control._jit import njit
-from rotation_control.sim.terrain import Box, Heightfield, Plane
+from rotation_control.sim.terrain import Box, Heightfield, Plane, Terrain
+
+if TYPE_CHECKING:
+    from rotation_control.model.contact_geometry import ContactGeometry
+
+# (item (C,), point (C,), position (C, 3), normal (C, 3), phi (C,)) of :func:`detect`
+Detected = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 _SIGNS = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)],
                   dtype=float)
@@ -54,9 +64,13 @@ class RobotPoints:
     slot: np.ndarray
 
     @classmethod
-    def from_contacts(cls, contacts):
+    def from_contacts(cls, contacts: Sequence[ContactGeometry]) -> RobotPoints:
         """Points of a sequence of :class:`rotation_control.model.ContactGeometry`."""
-        geom, joint, local, radius, slot = [], [], [], [], []
+        geom: list[int] = []
+        joint: list[int] = []
+        local: list[np.ndarray] = []
+        radius: list[float] = []
+        slot: list[int] = []
         for g, c in enumerate(contacts):
             rot, trans = np.array(c.placement.rotation), np.array(c.placement.translation)
             for s, corner in enumerate(c.corners_local()):
@@ -69,7 +83,7 @@ class RobotPoints:
                    np.array(local, dtype=float).reshape(-1, 3), np.array(radius, dtype=float),
                    np.array(slot, dtype=np.int64))
 
-    def world(self, rotations, translations):
+    def world(self, rotations: np.ndarray, translations: np.ndarray) -> np.ndarray:
         """World positions, shape (P, 3), given joint placements from :mod:`.kinematics`."""
         return points_in_world(self.local, self.joint, rotations, translations)
 
@@ -93,7 +107,7 @@ class RobotBoxes:
     half: np.ndarray
 
     @classmethod
-    def from_contacts(cls, contacts):
+    def from_contacts(cls, contacts: Sequence[ContactGeometry]) -> RobotBoxes:
         """Boxes of a sequence of :class:`rotation_control.model.ContactGeometry`."""
         boxes = [(g, c) for g, c in enumerate(contacts) if c.kind == 'box']
         return cls(np.array([g for g, _ in boxes], dtype=np.int64),
@@ -119,9 +133,14 @@ class TerrainArrays:
     hf_item: np.ndarray       # (NH,)
 
     @classmethod
-    def from_terrain(cls, terrain):
+    def from_terrain(cls, terrain: Terrain) -> TerrainArrays:
         """Arrays of `terrain`'s planes, boxes and heightfields."""
-        planes, plane_item, boxes, box_item, fields, hf_item = [], [], [], [], [], []
+        planes: list[list[float]] = []
+        boxes: list[Box] = []
+        fields: list[Heightfield] = []
+        plane_item: list[int] = []
+        box_item: list[int] = []
+        hf_item: list[int] = []
         for i, item in enumerate(terrain.items):
             if isinstance(item, Plane):
                 planes.append([*item.normal, item.offset])
@@ -147,7 +166,7 @@ class TerrainArrays:
                         else np.zeros(0)),
             hf_item=np.array(hf_item, dtype=np.int64))
 
-    def detect(self, points, radius, margin):
+    def detect(self, points: np.ndarray, radius: np.ndarray, margin: float) -> Detected:
         """Contacts of world `points` (P, 3) with radii (P,) whose gap is below `margin` [m].
 
         Returns (item, point, position, normal, phi) with shapes (C,), (C,), (C, 3), (C, 3), (C,).
@@ -158,7 +177,8 @@ class TerrainArrays:
 
 
 @njit
-def points_in_world(local, joint, rotations, translations):
+def points_in_world(local: np.ndarray, joint: np.ndarray, rotations: np.ndarray,
+                    translations: np.ndarray) -> np.ndarray:
     """x_world = R_joint x_local + p_joint for each point, shape (P, 3)."""
     out = np.empty((local.shape[0], 3))
     for k in range(local.shape[0]):
@@ -170,7 +190,8 @@ def points_in_world(local, joint, rotations, translations):
 
 
 @njit
-def _box_gap(x, center, rot, half):
+def _box_gap(x: np.ndarray, center: np.ndarray, rot: np.ndarray, half: np.ndarray
+             ) -> tuple[float, np.ndarray]:
     """Signed distance [m] from x to a solid box and the outward normal at the nearest point."""
     local = rot.T @ (x - center)
     outside = np.maximum(np.abs(local) - half, 0.0)
@@ -181,13 +202,14 @@ def _box_gap(x, center, rot, half):
             n_local[a] = np.sign(local[a]) * outside[a] / dist_out
         return dist_out, rot @ n_local
     depth = half - np.abs(local)  # all >= 0 inside
-    a = np.argmin(depth)
-    n_local[a] = 1.0 if local[a] >= 0 else -1.0
-    return -depth[a], rot @ n_local
+    nearest = np.argmin(depth)
+    n_local[nearest] = 1.0 if local[nearest] >= 0 else -1.0
+    return -depth[nearest], rot @ n_local
 
 
 @njit
-def _heightfield_gap(x, params, heights):
+def _heightfield_gap(x: np.ndarray, params: np.ndarray, heights: np.ndarray
+                     ) -> tuple[float, np.ndarray]:
     """Gap [m] above a bilinear heightfield and its normal; (inf, 0) outside the grid."""
     cx, cy, hx, hy = params[0], params[1], params[2], params[3]
     nx, ny = int(params[4]), int(params[5])
@@ -209,8 +231,10 @@ def _heightfield_gap(x, params, heights):
 
 
 @njit
-def detect(points, radius, margin, planes, plane_item, box_center, box_rotation, box_half,
-           box_item, hf_params, hf_offset, hf_heights, hf_item):
+def detect(points: np.ndarray, radius: np.ndarray, margin: float, planes: np.ndarray,
+           plane_item: np.ndarray, box_center: np.ndarray, box_rotation: np.ndarray,
+           box_half: np.ndarray, box_item: np.ndarray, hf_params: np.ndarray,
+           hf_offset: np.ndarray, hf_heights: np.ndarray, hf_item: np.ndarray) -> Detected:
     """Compiled collision loop; see :meth:`TerrainArrays.detect`."""
     n_points = points.shape[0]
     cap = n_points * (planes.shape[0] + box_center.shape[0] + hf_params.shape[0])
@@ -254,7 +278,7 @@ _EDGES = np.array([[a, b] for a in range(8) for b in range(a + 1, 8)
 
 
 @njit
-def _clip_to_box(a, d, half):
+def _clip_to_box(a: np.ndarray, d: np.ndarray, half: np.ndarray) -> tuple[float, float]:
     """Parameter range [t0, t1] of the segment a + t d, t in [0, 1], inside |x| <= half."""
     t0, t1 = 0.0, 1.0
     for k in range(3):
@@ -268,8 +292,10 @@ def _clip_to_box(a, d, half):
 
 
 @njit
-def detect_edges(rotations, translations, rb_joint, rb_rotation, rb_translation, rb_half,
-                 box_center, box_rotation, box_half, margin):
+def detect_edges(rotations: np.ndarray, translations: np.ndarray, rb_joint: np.ndarray,
+                 rb_rotation: np.ndarray, rb_translation: np.ndarray, rb_half: np.ndarray,
+                 box_center: np.ndarray, box_rotation: np.ndarray, box_half: np.ndarray,
+                 margin: float) -> tuple[np.ndarray, ...]:
     """Contacts of terrain box edges with robot boxes whose gap is below `margin` [m].
 
     Returns (robot box, terrain box, edge, position, normal, phi); the position is the robot
