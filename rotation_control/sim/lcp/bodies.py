@@ -5,7 +5,10 @@
 :func:`box_robot` writes a one-link URDF (a solid box on a free flyer, no joints) and loads it
 as a :class:`rotation_control.model.RobotModel`, so both backends simulate it unchanged.
 """
+from __future__ import annotations
+
 import tempfile
+from collections.abc import Iterable
 from pathlib import Path
 
 from rotation_control.model import RobotModel
@@ -27,7 +30,8 @@ _URDF = """<?xml version="1.0"?>
 """
 
 
-def box_robot(size=(0.1, 0.1, 0.1), mass=1.0, friction=0.5, folder=None):
+def box_robot(size: Iterable[float] = (0.1, 0.1, 0.1), mass: float = 1.0, friction: float = 0.5,
+              folder: str | Path | None = None) -> RobotModel:
     """A solid box of full `size` [m] and `mass` [kg] as a RobotModel with Coulomb `friction`.
 
     The URDF goes to `folder` (a fresh temporary folder by default).

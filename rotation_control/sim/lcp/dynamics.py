@@ -9,13 +9,15 @@ tau and constraint impulses J^T lambda, one step of h is
 i.e. M~ = M + h D is the operator the Delassus matrix J M~^-1 J^T of Eq. 8 is built on. Damping
 is implicit so it can only remove energy at any h. M~ is factored once per step (Cholesky).
 """
+from __future__ import annotations
+
 import numpy as np
 
 from rotation_control._jit import njit
 
 
 @njit
-def factor(mass_upper, damping, h):
+def factor(mass_upper: np.ndarray, damping: np.ndarray, h: float) -> np.ndarray:
     """Cholesky factor L (lower) of M~ = M + h D; `mass_upper` needs only its upper triangle."""
     n = mass_upper.shape[0]
     mt = np.empty((n, n))
@@ -28,7 +30,7 @@ def factor(mass_upper, damping, h):
 
 
 @njit
-def solve_factored(chol, rhs):
+def solve_factored(chol: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     """X = M~^-1 rhs for rhs of shape (n, k), by forward and back substitution."""
     n, k = rhs.shape
     x = rhs.copy()
@@ -47,7 +49,7 @@ def solve_factored(chol, rhs):
 
 
 @njit
-def solve_rows(chol, rows):
+def solve_rows(chol: np.ndarray, rows: np.ndarray) -> np.ndarray:
     """Each row of `rows` (k, n) times M~^-1: returns J M~^-1 = (M~^-1 J^T)^T for rows = J."""
     k, n = rows.shape
     if k > 4:  # many rows: one explicit inverse and a matrix product (BLAS) are cheaper
@@ -71,7 +73,8 @@ def solve_rows(chol, rows):
 
 
 @njit
-def free_velocity(chol, mass_upper, v, generalized_force, h):
+def free_velocity(chol: np.ndarray, mass_upper: np.ndarray, v: np.ndarray,
+                  generalized_force: np.ndarray, h: float) -> np.ndarray:
     """v_free = M~^-1 (M v + h f), f = S^T tau - b (+ external forces), shape (n,)."""
     n = v.shape[0]
     rhs = np.empty((n, 1))

@@ -7,14 +7,18 @@ friction row's bounds are -+mu lambda_normal, which stays linear. Every assignme
 linear system in lambda; the solutions that satisfy all the inequalities are the LCP's solutions.
 The cost is 3^m linear solves, so this is for checking :mod:`.pgs` on problems of up to ~10 rows.
 """
+from __future__ import annotations
+
 import itertools
+from collections.abc import Sequence
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 LOWER, FREE, UPPER = 0, 1, 2
 
 
-def _states(i, lo, hi, normal_of):
+def _states(i: int, lo: np.ndarray, hi: np.ndarray, normal_of: np.ndarray) -> list[int]:
     states = [FREE]
     if normal_of[i] >= 0 or np.isfinite(lo[i]):
         states.append(LOWER)
@@ -23,11 +27,13 @@ def _states(i, lo, hi, normal_of):
     return states
 
 
-def enumerate_solutions(A, q, lo, hi, normal_of, mu, tol=1e-9):
+def enumerate_solutions(A: ArrayLike, q: ArrayLike, lo: np.ndarray, hi: np.ndarray,
+                        normal_of: np.ndarray, mu: np.ndarray, tol: float = 1e-9
+                        ) -> list[np.ndarray]:
     """All solutions lambda of w = A lambda + q with Eq. 8's complementarity, as (m,) arrays."""
     A, q = np.asarray(A, dtype=float), np.asarray(q, dtype=float)
     m = len(q)
-    solutions = []
+    solutions: list[np.ndarray] = []
     for assignment in itertools.product(*[_states(i, lo, hi, normal_of) for i in range(m)]):
         K, r = np.zeros((m, m)), np.zeros(m)
         for i, s in enumerate(assignment):
@@ -49,7 +55,8 @@ def enumerate_solutions(A, q, lo, hi, normal_of, mu, tol=1e-9):
     return solutions
 
 
-def _satisfies(lam, w, assignment, lo, hi, normal_of, mu, tol):
+def _satisfies(lam: np.ndarray, w: np.ndarray, assignment: Sequence[int], lo: np.ndarray,
+               hi: np.ndarray, normal_of: np.ndarray, mu: np.ndarray, tol: float) -> bool:
     scale = tol * (1.0 + np.abs(lam).max())
     for i, s in enumerate(assignment):
         k = normal_of[i]

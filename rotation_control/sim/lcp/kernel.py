@@ -8,6 +8,8 @@ chained here in one compiled call per step (they call each other without that ov
 free velocity, collision, rows, W^T = J M~^-1, PGS on Eq. 8, impulses to world forces and warm
 starts, and the split-impulse pseudo-velocity.
 """
+from __future__ import annotations
+
 import numpy as np
 
 from rotation_control._jit import njit
@@ -22,8 +24,14 @@ N_CONTACTS, N_LIMITS, ITERATIONS, RESIDUAL, CORRECTION_ITERATIONS, MAX_PENETRATI
 
 
 @njit
-def constrained_step(q, v, mass_upper, force, jacobian_world, h, params, tree, points, boxes,
-                     terrain, limits, warm_contacts, warm_limits, forces_out):
+def constrained_step(q: np.ndarray, v: np.ndarray, mass_upper: np.ndarray, force: np.ndarray,
+                     jacobian_world: np.ndarray, h: float,
+                     params: tuple[np.ndarray, np.ndarray], tree: tuple[np.ndarray, ...],
+                     points: tuple[np.ndarray, ...], boxes: tuple[np.ndarray, ...],
+                     terrain: tuple[np.ndarray, ...],
+                     limits: tuple[np.ndarray, np.ndarray], warm_contacts: np.ndarray,
+                     warm_limits: np.ndarray, forces_out: np.ndarray
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """One step's constraint resolution; returns (v_new, v_corr, stats).
 
     Args:
@@ -133,7 +141,9 @@ def constrained_step(q, v, mass_upper, force, jacobian_world, h, params, tree, p
 
 
 @njit
-def _split_impulse(jac, w_rows, gap, h, slop, erp, max_iterations, tolerance):
+def _split_impulse(jac: np.ndarray, w_rows: np.ndarray, gap: np.ndarray, h: float, slop: float,
+                   erp: float, max_iterations: int, tolerance: float
+                   ) -> tuple[np.ndarray, int]:
     """Pseudo-velocity from a normal-only PGS removing `erp` of the depth beyond `slop`."""
     rows = np.flatnonzero(np.isfinite(gap))
     n, nv = rows.shape[0], jac.shape[1]
@@ -153,6 +163,6 @@ def _split_impulse(jac, w_rows, gap, h, slop, erp, max_iterations, tolerance):
     return dv, iterations
 
 
-def contact_keys(n_items, n_points, n_boxes):
+def contact_keys(n_items: int, n_points: int, n_boxes: int) -> int:
     """Number of warm-start keys: per terrain item, one per robot point and per box edge pair."""
     return max(1, n_items * (n_points + 12 * n_boxes))

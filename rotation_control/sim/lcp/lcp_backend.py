@@ -22,8 +22,11 @@ deeper than ``slop`` get a second, normal-only PGS for a pseudo-velocity v_corr 
 the robot out of the ground without adding kinetic energy.
 Friction: four-sided pyramid (|f_t1|, |f_t2| <= mu f_n), see :mod:`.rows`.
 """
+from __future__ import annotations
+
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pinocchio as pin
@@ -37,6 +40,12 @@ from rotation_control.sim.lcp.contacts import (RobotBoxes, RobotPoints, TerrainA
                                                detect_edges)
 from rotation_control.model.joint_tree import JointTree
 from rotation_control.sim.terrain import flat
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    from rotation_control.model import RobotModel
+    from rotation_control.sim.terrain import Terrain
 
 MAX_SPEED = 1e3  # [m/s] or [rad/s]; a generalized velocity beyond this is a blow-up
 
@@ -81,9 +90,11 @@ class LcpBackend(SimBackend):
             (see :meth:`_conserve_momentum`); False leaves plain semi-implicit Euler.
     """
 
-    def __init__(self, robot, control_dt=DEFAULT_CONTROL_DT, terrain=None, max_iterations=60,
-                 tolerance=1e-6, slop=0.001, erp=0.5, margin=0.15, friction=None,
-                 conserve_momentum=True):
+    def __init__(self, robot: RobotModel, control_dt: float = DEFAULT_CONTROL_DT,
+                 terrain: Terrain | None = None, max_iterations: int = 60,
+                 tolerance: float = 1e-6, slop: float = 0.001, erp: float = 0.5,
+                 margin: float = 0.15, friction: float | None = None,
+                 conserve_momentum: bool = True) -> None:
         super().__init__(robot, control_dt)
         self.model = robot.model
         self.data = self.model.createData()
@@ -106,7 +117,7 @@ class LcpBackend(SimBackend):
         self._pending = np.zeros(robot.nv)
         self._forces = np.zeros((len(robot.contacts), 3))
         self._tau = np.zeros(robot.na)
-        self.last_report = None
+        self.last_report: StepReport | None = None
         self._params = (self._damping, np.array([self.friction, self.slop, self.erp, self.margin,
                                                  self.max_iterations, self.tolerance]))
         tree, points = self._tree, self._points
@@ -122,7 +133,7 @@ class LcpBackend(SimBackend):
         self.reset(robot.standing_configuration())
 
     # -- SimBackend ----------------------------------------------------------------------------
-    def reset(self, q, v=None, t=0.0):
+    def reset(self, q: ArrayLike, v: ArrayLike | None = None, t: float = 0.0) -> None:
         """Set the state to (q, v) at time t; v defaults to zero. Clears warm starts and pushes."""
         q = np.array(q, dtype=float)
         v = np.zeros(self.robot.nv) if v is None else np.array(v, dtype=float)
@@ -139,15 +150,15 @@ class LcpBackend(SimBackend):
         self._pushed = False
         self._forces[:] = 0.0
 
-    def state(self):
+    def state(self) -> SimState:
         """Current state in pinocchio conventions."""
         return SimState(t=self._t, q=self._q.copy(), v=self._v.copy())
 
-    def contact_forces(self):
+    def contact_forces(self) -> ContactForces:
         """World-frame force [N] on each candidate geometry: last step's impulses over h."""
         return ContactForces(names=self.robot.contact_names, forces=self._forces.copy())
 
-    def applied_torque(self):
+    def applied_torque(self) -> np.ndarray:
         """Joint torques [N m] the actuators gave in the last step.
 
         (through the envelope, at the step's end speed where a back-EMF line cut the command),
@@ -155,7 +166,7 @@ class LcpBackend(SimBackend):
         """
         return self._tau.copy()
 
-    def apply_impulse(self, link, impulse):
+    def apply_impulse(self, link: str, impulse: ArrayLike) -> None:
         """Add a world-frame impulse [N s] at the CM of `link` to the next step."""
         model, data = self.model, self.data
         fid = model.getFrameId(link)
@@ -174,7 +185,7 @@ class LcpBackend(SimBackend):
         self._pending_momentum += np.concatenate([impulse, np.cross(point, impulse)])
         self._pushed = True
 
-    def step(self, tau):
+    def step(self, tau: ArrayLike) -> None:
         """Hold the torque command `tau` [N m] for one step h, through the actuators' envelope.
 
         The command (whole counts within the command range) is cut by the torque-speed envelope
@@ -213,6 +224,7 @@ class LcpBackend(SimBackend):
             tau0, slope = redo_tau0, redo_slope
             v_new, v_corr = self._solve(q, v, force, tau0, slope, h)
         q_new = pin.integrate(model, q, h * (v_new + v_corr))
+        assert self.last_report is not None  # _solve's report of this step
         if self.conserve_momentum and self.last_report.contacts == 0:
             v_new = self._conserve_momentum(q, v, q_new, v_new, h, pushed)
         self._q = q_new
@@ -223,7 +235,8 @@ class LcpBackend(SimBackend):
             raise SimulationError(f'the LCP simulation diverged at t = {self._t:.4f} s (|v| = '
                                   f'{np.abs(self._v).max():.3g}); lower the step or the gains')
 
-    def _solve(self, q, v, force, tau0, slope, h):
+    def _solve(self, q: np.ndarray, v: np.ndarray, force: np.ndarray, tau0: np.ndarray,
+               slope: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
         """(v+, v_corr) with the joint torques tau0 - slope w+ (slope as implicit damping)."""
         self._step_damping[BASE_DOFS:] = self._damping[BASE_DOFS:] + slope
         self._params = (self._step_damping, self._params[1])
@@ -231,7 +244,9 @@ class LcpBackend(SimBackend):
         total[BASE_DOFS:] += tau0
         return self._resolve_constraints(q, v, total, h)
 
-    def _conserve_momentum(self, q, v, q_new, v_new, h, pushed=None):
+    def _conserve_momentum(self, q: np.ndarray, v: np.ndarray, q_new: np.ndarray,
+                           v_new: np.ndarray, h: float, pushed: np.ndarray | None = None
+                           ) -> np.ndarray:
         """Base velocity making the momentum at (q+, v+) what flight dictates.
 
         L + m g h, H (plus the change `pushed`, shape (6,), of this step's pushes: impulse, moment
@@ -254,7 +269,8 @@ class LcpBackend(SimBackend):
         return v_new
 
     # -- constraints ---------------------------------------------------------------------------
-    def _resolve_constraints(self, q, v, force, h):
+    def _resolve_constraints(self, q: np.ndarray, v: np.ndarray, force: np.ndarray, h: float
+                             ) -> tuple[np.ndarray, np.ndarray]:
         scalars = self._params[1]
         scalars[:] = (self.friction, self.slop, self.erp, self.margin, self.max_iterations,
                       self.tolerance)
@@ -270,14 +286,14 @@ class LcpBackend(SimBackend):
         return v_new, v_corr
 
     # -- readouts ------------------------------------------------------------------------------
-    def mechanical_energy(self):
+    def mechanical_energy(self) -> float:
         """Kinetic plus potential energy T + V [J] of the current state (armature in T)."""
         model, data = self.model, self.data
         mass = pin.crba(model, data, self._q)
         mass = np.triu(mass) + np.triu(mass, 1).T
         return 0.5 * self._v @ mass @ self._v + pin.computePotentialEnergy(model, data, self._q)
 
-    def penetration(self):
+    def penetration(self) -> float:
         """Deepest penetration [m] of any robot primitive into the terrain at the current state."""
         rot, pos = self._tree.placements(self._q)
         phi = self._terrain.detect(self._points.world(rot, pos), self._points.radius, 0.0)[4]
@@ -288,6 +304,6 @@ class LcpBackend(SimBackend):
         return max(0.0, -float(deepest))
 
 
-def _check_finite(what, array):
+def _check_finite(what: str, array: ArrayLike) -> None:
     if not np.all(np.isfinite(array)):
         raise SimulationError(f'{what} contains NaN or inf: {np.asarray(array)}')

@@ -14,9 +14,12 @@ sweep, |change_i| A_ii, is below ``tolerance`` [m/s], or after ``max_iterations`
 The reported residual is the largest violation of Eq. 8's complementarity in velocity units,
 max_i |lambda_i - clamp(lambda_i - w_i / A_ii, lo_i, hi_i)| A_ii.
 """
+from __future__ import annotations
+
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from rotation_control._jit import njit
 
@@ -31,13 +34,14 @@ class PgsResult:
     residual: float
 
     @property
-    def converged(self):
+    def converged(self) -> bool:
         """True when the residual is below 1e-4 m/s."""
         return self.residual < 1e-4
 
 
 @njit
-def _bounds(i, lam, lo, hi, normal_of, mu):
+def _bounds(i: int, lam: np.ndarray, lo: np.ndarray, hi: np.ndarray, normal_of: np.ndarray,
+            mu: np.ndarray) -> tuple[float, float]:
     k = normal_of[i]
     if k >= 0:
         b = mu[i] * lam[k]
@@ -46,7 +50,10 @@ def _bounds(i, lam, lo, hi, normal_of, mu):
 
 
 @njit
-def pgs_sweeps(jac, w_rows, bias, v_free, lo, hi, normal_of, mu, lam, max_iterations, tolerance):
+def pgs_sweeps(jac: np.ndarray, w_rows: np.ndarray, bias: np.ndarray, v_free: np.ndarray,
+               lo: np.ndarray, hi: np.ndarray, normal_of: np.ndarray, mu: np.ndarray,
+               lam: np.ndarray, max_iterations: int, tolerance: float
+               ) -> tuple[np.ndarray, int, float]:
     """Sweep in place on `lam` (the warm start); returns (delta_v, iterations, residual)."""
     m, nv = jac.shape
     diag = np.empty(m)
@@ -87,8 +94,10 @@ def pgs_sweeps(jac, w_rows, bias, v_free, lo, hi, normal_of, mu, lam, max_iterat
     return v - v_free, iterations, residual
 
 
-def solve(jac, w_rows, bias, v_free, lo, hi, normal_of=None, mu=None, warm_start=None,
-          max_iterations=100, tolerance=1e-7):
+def solve(jac: np.ndarray, w_rows: np.ndarray, bias: ArrayLike, v_free: np.ndarray,
+          lo: ArrayLike, hi: ArrayLike, normal_of: ArrayLike | None = None,
+          mu: ArrayLike | None = None, warm_start: ArrayLike | None = None,
+          max_iterations: int = 100, tolerance: float = 1e-7) -> PgsResult:
     """Solve Eq. 8 by projected Gauss-Seidel.
 
     Args:

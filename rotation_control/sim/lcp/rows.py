@@ -18,13 +18,15 @@ Joint-limit rows: +-e_k with the gap to the limit, bounds [0, inf).
 J_p = J_lin - [p]x J_ang (world-frame joint Jacobian of pinocchio, masked to the joint's support).
 A candidate is kept when it can touch within the step: phi < slop + 1.5 h max(0, -v_n_free).
 """
+from __future__ import annotations
+
 import numpy as np
 
 from rotation_control._jit import njit
 
 
 @njit
-def _tangents(n, v_t):
+def _tangents(n: np.ndarray, v_t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     speed = np.sqrt(np.sum(v_t * v_t))
     if speed > 1e-6:
         t1 = v_t / speed
@@ -37,7 +39,9 @@ def _tangents(n, v_t):
 
 
 @njit
-def contact_rows(position, normal, phi, joint, jacobian_world, support, v_free, h, mu, slop):
+def contact_rows(position: np.ndarray, normal: np.ndarray, phi: np.ndarray, joint: np.ndarray,
+                 jacobian_world: np.ndarray, support: np.ndarray, v_free: np.ndarray, h: float,
+                 mu: float, slop: float) -> tuple[np.ndarray, ...]:
     """Rows for the contacts; returns (J, bias, lo, hi, normal_of, mu_row, contact, direction).
 
     Args:
@@ -108,7 +112,9 @@ def contact_rows(position, normal, phi, joint, jacobian_world, support, v_free, 
 
 
 @njit
-def limit_rows(q_joint, v_free_joint, lower, upper, h, slop, v_offset, nv):
+def limit_rows(q_joint: np.ndarray, v_free_joint: np.ndarray, lower: np.ndarray,
+               upper: np.ndarray, h: float, slop: float, v_offset: int, nv: int
+               ) -> tuple[np.ndarray, ...]:
     """Joint-limit rows; returns (J, bias, gap, joint index, side 0 lower / 1 upper)."""
     na = q_joint.shape[0]
     jac = np.zeros((2 * na, nv))
@@ -131,8 +137,10 @@ def limit_rows(q_joint, v_free_joint, lower, upper, h, slop, v_offset, nv):
 
 
 @njit
-def stack_rows(c_jac, c_bias, c_lo, c_hi, c_normal_of, c_mu, c_dir, c_phi, c_warm_world,
-               l_jac, l_bias, l_gap, l_warm):
+def stack_rows(c_jac: np.ndarray, c_bias: np.ndarray, c_lo: np.ndarray, c_hi: np.ndarray,
+               c_normal_of: np.ndarray, c_mu: np.ndarray, c_dir: np.ndarray, c_phi: np.ndarray,
+               c_warm_world: np.ndarray, l_jac: np.ndarray, l_bias: np.ndarray,
+               l_gap: np.ndarray, l_warm: np.ndarray) -> tuple[np.ndarray, ...]:
     """Contact rows then limit rows, with warm starts and gaps (inf on friction rows)."""
     mc, ml, nv = c_jac.shape[0], l_jac.shape[0], c_jac.shape[1]
     m = mc + ml
