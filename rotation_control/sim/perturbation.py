@@ -21,26 +21,38 @@ docs/perturbations.md for users.
   its radii of gyration stay) from a URDF scaled link by link; the controller keeps the nominal
   robot model: a model error, as in domain randomisation.
 """
+from __future__ import annotations
+
 import copy
 import math
 import xml.etree.ElementTree as ET
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
-from rotation_control.sim.backend_interface import DEFAULT_CONTROL_DT, SimBackend
+from rotation_control.sim.backend_interface import (DEFAULT_CONTROL_DT, ContactForces, SimBackend,
+                                                    SimState)
 from rotation_control.sim.perturbation_spec import STREAMS, PerturbationSpec
 from rotation_control.sim.terrain import Box, Plane, Terrain, random_heightfield
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    from rotation_control.model import RobotModel
+    from rotation_control.sim.perturbation_spec import SpecSource
+    from rotation_control.sim.terrain import TerrainItem
 
 INERTIA_ATTRIBUTES = ('ixx', 'ixy', 'ixz', 'iyy', 'iyz', 'izz')
 
 
-def _rng(entry, name):
+def _rng(entry: Mapping[str, Any], name: str) -> np.random.Generator:
     """The random generator of one spec entry: its own stream of its seed."""
     return np.random.default_rng([int(entry['seed']), STREAMS[name]])
 
 
-def _draw(rng, value):
+def _draw(rng: np.random.Generator, value: float | list[float]) -> float:
     """A float as is; a [lo, hi] range drawn uniformly."""
     return float(rng.uniform(value[0], value[1])) if isinstance(value, list) else float(value)
 
@@ -71,13 +83,13 @@ class Perturbation:
     spec: PerturbationSpec
     joint_offsets: np.ndarray
     velocity_noise: np.ndarray
-    pushes: tuple = ()
+    pushes: tuple[Push, ...] = ()
     terrain: Terrain | None = None
     friction_scale: float = 1.0
-    link_mass_scale: dict = field(default_factory=dict)
+    link_mass_scale: dict[str, float] = field(default_factory=dict)
 
     @classmethod
-    def realize(cls, spec, robot, seed=0):
+    def realize(cls, spec: SpecSource, robot: RobotModel, seed: int = 0) -> Perturbation:
         """Draw `spec` (anything :meth:`PerturbationSpec.parse` takes) for `robot`.
 
         Random entries without a seed take `seed`. Raises PerturbationError for unknown joints or
@@ -104,7 +116,7 @@ class Perturbation:
             entry = d['friction']
             friction = (_draw(_rng(entry, 'friction'), entry['range']) if isinstance(entry, dict)
                         else float(entry))
-        masses = {}
+        masses: dict[str, float] = {}
         if 'mass_scale' in d:
             entry = d['mass_scale']
             links = _inertial_links(robot.urdf_text)
@@ -117,11 +129,11 @@ class Perturbation:
 
     # -- what is applied -----------------------------------------------------------------------
     @property
-    def empty(self):
+    def empty(self) -> bool:
         """True when nothing is perturbed (the plain backend is used)."""
         return not self.spec
 
-    def plant_robot(self, robot):
+    def plant_robot(self, robot: RobotModel) -> RobotModel:
         """The robot model the simulator is built from.
 
         `robot` with the scaled friction and link masses (a copy; `robot` itself, the controller's
@@ -135,7 +147,8 @@ class Perturbation:
             _scale_masses(plant, robot, self.link_mass_scale)
         return plant
 
-    def initial_state(self, robot, q, v=None):
+    def initial_state(self, robot: RobotModel, q: ArrayLike, v: ArrayLike | None = None
+                      ) -> tuple[np.ndarray, np.ndarray]:
         """(q, v) perturbed.
 
         Joint offsets (within the limits), joint-rate noise, and the base moved vertically to keep
@@ -158,7 +171,8 @@ class Perturbation:
             q[2] += clearance - (points[above, 2] - ground[above]).min()
         return q, v
 
-    def make_backend(self, sim, robot, control_dt=DEFAULT_CONTROL_DT):
+    def make_backend(self, sim: str, robot: RobotModel, control_dt: float = DEFAULT_CONTROL_DT
+                     ) -> SimBackend:
         """The perturbed plant.
 
         Simulator `sim` (mujoco | lcp) of :meth:`plant_robot`, with the terrain, behind a
@@ -177,13 +191,13 @@ class Perturbation:
         return inner if self.empty else PerturbedBackend(inner, robot, self)
 
     # -- records -------------------------------------------------------------------------------
-    def meta(self, robot):
+    def meta(self, robot: RobotModel) -> dict[str, Any]:
         """JSON-able record for a run log's ``meta['perturbation']``.
 
         The spec with its seeds (``spec``, valid as `--perturb` text to repeat the run) and what
         was drawn.
         """
-        drawn = {}
+        drawn: dict[str, Any] = {}
         if 'joint_offsets' in self.spec.data:
             drawn['joint_offsets_rad'] = dict(zip(robot.joint_names,
                                                   _rounded(self.joint_offsets)))
@@ -203,7 +217,7 @@ class Perturbation:
             drawn['plant_mass_kg'] = round(self.plant_robot(robot).mass, 9)
         return {'spec': self.spec.data, 'drawn': drawn}
 
-    def largest_push(self):
+    def largest_push(self) -> float:
         """The largest push magnitude [N s] (0 without pushes)."""
         return max((float(np.linalg.norm(p.impulse)) for p in self.pushes), default=0.0)
 
@@ -220,17 +234,18 @@ class PerturbedBackend(SimBackend):
         perturbation: the :class:`Perturbation`.
     """
 
-    def __init__(self, inner, robot, perturbation):
+    def __init__(self, inner: SimBackend, robot: RobotModel, perturbation: Perturbation) -> None:
         super().__init__(robot, inner.control_dt)
         self.inner, self.perturbation = inner, perturbation
-        self._tick, self._due = 0, []
+        self._tick = 0
+        self._due: list[tuple[int, int, Push]] = []
 
-    def __getattr__(self, name):   # only for what this class does not define
+    def __getattr__(self, name: str) -> Any:   # only for what this class does not define
         if name == 'inner':
             raise AttributeError(name)
         return getattr(self.inner, name)
 
-    def reset(self, q, v=None, t=0.0):
+    def reset(self, q: ArrayLike, v: ArrayLike | None = None, t: float = 0.0) -> None:
         """Reset the plant to the perturbed (q, v) at t; schedule the pushes after t."""
         q, v = self.perturbation.initial_state(self.robot, q, v)
         self.inner.reset(q, v, t)
@@ -239,7 +254,7 @@ class PerturbedBackend(SimBackend):
         self._due = sorted((int(math.floor((p.time - t) / h + 1e-9)), i, p)
                            for i, p in enumerate(self.perturbation.pushes) if p.time >= t)
 
-    def step(self, tau, **kwargs):
+    def step(self, tau: np.ndarray, **kwargs: Any) -> None:
         """Apply the pushes due in this control period, then step the plant."""
         while self._due and self._due[0][0] <= self._tick:
             push = self._due.pop(0)[2]
@@ -247,33 +262,35 @@ class PerturbedBackend(SimBackend):
         self.inner.step(tau, **kwargs)
         self._tick += 1
 
-    def state(self):
+    def state(self) -> SimState:
         """The plant's state."""
         return self.inner.state()
 
-    def contact_forces(self):
+    def contact_forces(self) -> ContactForces:
         """The plant's contact forces."""
         return self.inner.contact_forces()
 
-    def applied_torque(self):
+    def applied_torque(self) -> np.ndarray:
         """Joint torques [N m] the plant applied in the last step."""
-        return self.inner.applied_torque()
+        # not part of the SimBackend interface (callers fall back without it); both simulators
+        # have it
+        return self.inner.applied_torque()  # type: ignore[attr-defined]
 
-    def apply_impulse(self, link, impulse):
+    def apply_impulse(self, link: str, impulse: np.ndarray) -> None:
         """An extra push, as the plant's."""
         self.inner.apply_impulse(link, impulse)
 
-    def close(self):
+    def close(self) -> None:
         """Release the plant."""
         self.inner.close()
 
 
 # -- helpers ------------------------------------------------------------------------------------
-def _rounded(array):
+def _rounded(array: np.ndarray) -> list[float]:
     return [round(float(x), 9) for x in array]
 
 
-def _pushes(entry, robot):
+def _pushes(entry: Any, robot: RobotModel) -> tuple[Push, ...]:
     if entry is None:
         return ()
     if isinstance(entry, list):
@@ -282,7 +299,7 @@ def _pushes(entry, robot):
                             key=lambda p: p.time))
     rng = _rng(entry, 'pushes')
     link = entry.get('link', robot.root_link)
-    pushes = []
+    pushes: list[Push] = []
     for _ in range(entry['count']):
         time = _draw(rng, entry['time'])
         magnitude = _draw(rng, entry['impulse'])
@@ -292,10 +309,11 @@ def _pushes(entry, robot):
     return tuple(sorted(pushes, key=lambda p: p.time))
 
 
-def _terrain(entry):
+def _terrain(entry: Mapping[str, Any] | None) -> Terrain | None:
     if not entry:
         return None
-    items, names = [], []
+    items: list[TerrainItem] = []
+    names: list[str] = []
     if 'heightfield' in entry:
         hf = entry['heightfield']
         field_ = random_heightfield(hf['amplitude'], hf['wavelength'],
@@ -306,7 +324,7 @@ def _terrain(entry):
                      f"seed={hf['seed']})")
     elif 'slope' in entry:
         angle = entry['slope']['angle']
-        items.append(Plane(normal=(-np.sin(angle), 0.0, np.cos(angle))))
+        items.append(Plane(normal=np.array([-np.sin(angle), 0.0, np.cos(angle)])))
         names.append(f'slope({angle:g} rad)')
     else:
         items.append(Plane())
@@ -320,7 +338,7 @@ def _terrain(entry):
     return Terrain(tuple(items), name=' + '.join(names) or 'flat')
 
 
-def _contact_points(robot, q):
+def _contact_points(robot: RobotModel, q: np.ndarray) -> np.ndarray:
     """World points of the contact geometry at q, shape (P, 3): box corners, spheres' bottoms."""
     import pinocchio as pin
     data = robot.model.createData()
@@ -334,32 +352,35 @@ def _contact_points(robot, q):
     return np.vstack(points)
 
 
-def _inertial_links(urdf_text):
+def _inertial_links(urdf_text: str) -> list[str]:
     """Names of the URDF's links with an <inertial>, in file order."""
     root = ET.fromstring(urdf_text)
-    return [link.get('name') for link in root.findall('link') if link.find('inertial') is not None]
+    # a URDF link has a name (the URDF schema requires it)
+    return [cast(str, link.get('name')) for link in root.findall('link')
+            if link.find('inertial') is not None]
 
 
-def scaled_urdf(urdf_text, factors):
+def scaled_urdf(urdf_text: str, factors: Mapping[str, float]) -> str:
     """URDF text with each named link's mass and inertia tensor times its factor."""
     root = ET.fromstring(urdf_text)
     for link in root.findall('link'):
-        factor = factors.get(link.get('name'))
+        factor = factors.get(cast(str, link.get('name')))
         inertial = link.find('inertial')
         if factor is None or inertial is None:
             continue
         mass = inertial.find('mass')
         if mass is not None:
-            mass.set('value', repr(float(mass.get('value')) * factor))
+            mass.set('value', repr(float(cast(str, mass.get('value'))) * factor))
         inertia = inertial.find('inertia')
         if inertia is not None:
             for key in INERTIA_ATTRIBUTES:
-                if inertia.get(key) is not None:
-                    inertia.set(key, repr(float(inertia.get(key)) * factor))
+                value = inertia.get(key)
+                if value is not None:
+                    inertia.set(key, repr(float(value) * factor))
     return ET.tostring(root, encoding='unicode')
 
 
-def _scale_masses(plant, robot, factors):
+def _scale_masses(plant: RobotModel, robot: RobotModel, factors: Mapping[str, float]) -> None:
     """Give `plant` (a copy of `robot`) the inertias of the scaled URDF, all else kept."""
     import pinocchio as pin
     text = scaled_urdf(robot.urdf_text, factors)

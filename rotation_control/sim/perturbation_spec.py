@@ -28,13 +28,20 @@ trial i of a sweep uses every random entry's seed plus i (:meth:`for_trial`). Ea
 from its own stream, ``numpy.random.default_rng([seed, stream])``, so two entries with the same
 seed are still independent.
 """
+from __future__ import annotations
+
 import json
 import math
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING, Any, NoReturn, Union, cast
 
 import yaml
 
 from rotation_control.errors import ConfigError
+
+if TYPE_CHECKING:
+    from rotation_control.model import RobotModel
 
 TOP_KEYS = ('joint_offsets', 'velocity_noise', 'pushes', 'terrain', 'friction', 'mass_scale')
 STREAMS = {'joint_offsets': 1, 'velocity_noise': 2, 'pushes': 3, 'terrain.heightfield': 4,
@@ -46,6 +53,10 @@ TERRAIN_KEYS = ('heightfield', 'boxes', 'slope')
 HEIGHTFIELD_KEYS = ('amplitude', 'wavelength', 'seed', 'half_size')
 BOX_KEYS = ('center', 'half_extents', 'yaw')
 FRICTION_KEYS = ('range', 'seed')
+
+# What :meth:`PerturbationSpec.parse` takes: a spec, a YAML file's path, inline YAML text, a
+# mapping, or None (empty)
+SpecSource = Union['PerturbationSpec', str, Path, dict[str, Any], None]
 
 
 class PerturbationError(ConfigError):
@@ -59,13 +70,13 @@ class PerturbationSpec:
     seeds as ints, scalar-or-range values as given (a float or a [lo, hi] list).
     """
 
-    def __init__(self, data, source='<spec>'):
+    def __init__(self, data: object, source: str = '<spec>') -> None:
         self.source = source
         self.data = _validate(data, source)
 
     # -- construction ---------------------------------------------------------------------------
     @classmethod
-    def parse(cls, spec):
+    def parse(cls, spec: SpecSource) -> PerturbationSpec:
         """A spec from a YAML file's path, inline YAML text, a mapping, a spec, or None/'' (empty).
 
         Raises:
@@ -78,6 +89,7 @@ class PerturbationSpec:
             return cls({}, '<none>')
         if isinstance(spec, dict):
             return cls(spec, '<mapping>')
+        spec = cast('str | Path', spec)   # what is left: a file's path or inline YAML text
         if isinstance(spec, Path) or _names_a_file(spec):
             path = Path(spec)
             if not path.is_file():
@@ -100,7 +112,7 @@ class PerturbationSpec:
         return cls(data, source)
 
     # -- seeds ----------------------------------------------------------------------------------
-    def random_entries(self):
+    def random_entries(self) -> list[str]:
         """Names (dotted, as in :data:`STREAMS`) of the entries drawn at random."""
         d, out = self.data, []
         if 'amplitude' in d.get('joint_offsets', {}):
@@ -117,20 +129,20 @@ class PerturbationSpec:
             out.append('mass_scale')
         return out
 
-    def _entry(self, data, name):
+    def _entry(self, data: dict[str, Any], name: str) -> Any:
         node = data
         for part in name.split('.'):
             node = node[part]
         return node
 
-    def with_default_seeds(self, seed):
+    def with_default_seeds(self, seed: int) -> PerturbationSpec:
         """A copy in which every random entry without a seed has `seed` (the run's --seed)."""
         data = json.loads(json.dumps(self.data))
         for name in self.random_entries():
             self._entry(data, name).setdefault('seed', int(seed))
         return PerturbationSpec(data, self.source)
 
-    def for_trial(self, trial, base_seed=0):
+    def for_trial(self, trial: int, base_seed: int = 0) -> PerturbationSpec:
         """The spec of sweep trial `trial`.
 
         Each random entry's seed (`base_seed` where none is given) plus `trial`.
@@ -142,12 +154,12 @@ class PerturbationSpec:
             entry['seed'] = int(entry['seed']) + int(trial)
         return PerturbationSpec(data, f'{self.source}, trial {trial}')
 
-    def seeds(self):
+    def seeds(self) -> dict[str, int | None]:
         """{entry: seed} of the random entries (after :meth:`with_default_seeds`)."""
         return {name: self._entry(self.data, name).get('seed') for name in self.random_entries()}
 
     # -- checks against a robot -----------------------------------------------------------------
-    def check(self, robot):
+    def check(self, robot: RobotModel) -> PerturbationSpec:
         """Raise PerturbationError if a joint or link named in the spec is not in `robot`."""
         offsets = self.data.get('joint_offsets', {})
         if 'amplitude' not in offsets:
@@ -167,18 +179,18 @@ class PerturbationSpec:
         return self
 
     # -- output ---------------------------------------------------------------------------------
-    def __bool__(self):
+    def __bool__(self) -> bool:
         return bool(self.data)
 
-    def to_yaml(self):
+    def to_yaml(self) -> str:
         """The spec as one line of YAML (flow style), valid as `--perturb` text."""
         return json.dumps(self.data)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f'PerturbationSpec({self.data!r})'
 
 
-def check_argument(value, values):
+def check_argument(value: SpecSource, values: Mapping[str, Any]) -> None:
     """Launch-argument check of ``perturb:=`` (config/graphs/sim_roll.yaml).
 
     The spec parses and names only joints and links of the graph's ``robot``; raises
@@ -188,7 +200,7 @@ def check_argument(value, values):
     PerturbationSpec.parse(value).check(RobotModel.load(values.get('robot', 'humanoid.yaml')))
 
 
-def _names_a_file(text):
+def _names_a_file(text: str) -> bool:
     """True if `text` is one line that is an existing file or ends like a YAML/JSON file name."""
     if '\n' in text or text.lstrip().startswith(('{', '[')):
         return False
@@ -198,18 +210,19 @@ def _names_a_file(text):
         return False
 
 
-def link_names(robot):
+def link_names(robot: RobotModel) -> list[str]:
     """The robot's link (pinocchio body frame) names, in model order."""
     import pinocchio as pin
     return [f.name for f in robot.model.frames if f.type == pin.FrameType.BODY]
 
 
 # -- validation -------------------------------------------------------------------------------------
-def _fail(source, key, problem, valid):
+def _fail(source: str, key: str, problem: str, valid: str) -> NoReturn:
     raise PerturbationError(f'perturbation spec ({source}): {key}: {problem}; {valid}')
 
 
-def _number(source, key, value, valid, minimum=None, positive=False):
+def _number(source: str, key: str, value: object, valid: str, minimum: float | None = None,
+            positive: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         _fail(source, key, f'expected a number, got {value!r}', valid)
     value = float(value)
@@ -222,20 +235,22 @@ def _number(source, key, value, valid, minimum=None, positive=False):
     return value
 
 
-def _seed(source, key, value):
+def _seed(source: str, key: str, value: object) -> int:
     if isinstance(value, bool) or not isinstance(value, int) or value < 0:
         _fail(source, key, f'expected a non-negative integer seed, got {value!r}',
               'seeds are integers >= 0')
     return int(value)
 
 
-def _vector(source, key, value, n, valid):
+def _vector(source: str, key: str, value: object, n: int, valid: str) -> list[float]:
     if not isinstance(value, (list, tuple)) or len(value) != n:
         _fail(source, key, f'expected {n} numbers, got {value!r}', valid)
     return [_number(source, f'{key}[{i}]', v, valid) for i, v in enumerate(value)]
 
 
-def _scalar_or_range(source, key, value, valid, minimum=None, positive=False):
+def _scalar_or_range(source: str, key: str, value: object, valid: str,
+                     minimum: float | None = None, positive: bool = False
+                     ) -> float | list[float]:
     """A float, or a [lo, hi] list with lo <= hi."""
     if isinstance(value, (list, tuple)):
         if len(value) != 2:
@@ -247,7 +262,8 @@ def _scalar_or_range(source, key, value, valid, minimum=None, positive=False):
     return _number(source, key, value, valid, minimum, positive)
 
 
-def _mapping(source, key, value, keys, valid, required=()):
+def _mapping(source: str, key: str, value: object, keys: Sequence[str], valid: str,
+             required: Sequence[str] = ()) -> dict[Any, Any]:
     if not isinstance(value, dict):
         _fail(source, key, f'expected a mapping, got {value!r}', valid)
     unknown = [k for k in value if k not in keys]
@@ -259,7 +275,8 @@ def _mapping(source, key, value, keys, valid, required=()):
     return value
 
 
-def _amplitude_entry(source, key, value, unit, maximum=None):
+def _amplitude_entry(source: str, key: str, value: object, unit: str,
+                     maximum: float | None = None) -> dict[str, Any]:
     valid = f'{key} is {{amplitude: {unit} >= 0, seed: int}}'
     entry = _mapping(source, key, value, RANDOM_FORM, valid, required=('amplitude',))
     out = {'amplitude': _number(source, f'{key}.amplitude', entry['amplitude'], valid, minimum=0.0)}
@@ -270,13 +287,13 @@ def _amplitude_entry(source, key, value, unit, maximum=None):
     return out
 
 
-def _validate(data, source):
+def _validate(data: object, source: str) -> dict[str, Any]:
     if not isinstance(data, dict):
         _fail(source, 'spec', f'expected a mapping, got {data!r}', f'keys: {", ".join(TOP_KEYS)}')
     unknown = [k for k in data if k not in TOP_KEYS]
     if unknown:
         _fail(source, unknown[0], 'unknown key', f'valid keys: {", ".join(TOP_KEYS)}')
-    out = {}
+    out: dict[str, Any] = {}
     if data.get('joint_offsets') is not None:
         value = data['joint_offsets']
         if isinstance(value, dict) and 'amplitude' in value:
@@ -315,7 +332,7 @@ def _validate(data, source):
     return out
 
 
-def _pushes(source, value):
+def _pushes(source: str, value: object) -> dict[str, Any] | list[dict[str, Any]]:
     if isinstance(value, dict):
         valid = ('random pushes are {count: int >= 0, impulse: N s or [low, high], '
                  'time: s or [low, high], link: name (root link by default), seed: int}')
@@ -324,45 +341,49 @@ def _pushes(source, value):
         count = entry.get('count', 1)
         if isinstance(count, bool) or not isinstance(count, int) or count < 0:
             _fail(source, 'pushes.count', f'expected an integer >= 0, got {count!r}', valid)
-        out = {'count': int(count),
-               'impulse': _scalar_or_range(source, 'pushes.impulse', entry['impulse'], valid,
-                                           minimum=0.0),
-               'time': _scalar_or_range(source, 'pushes.time', entry['time'], valid, minimum=0.0)}
+        random: dict[str, Any] = {'count': int(count),
+                                  'impulse': _scalar_or_range(source, 'pushes.impulse',
+                                                              entry['impulse'], valid,
+                                                              minimum=0.0),
+                                  'time': _scalar_or_range(source, 'pushes.time', entry['time'],
+                                                           valid, minimum=0.0)}
         if entry.get('link') is not None:
-            out['link'] = str(entry['link'])
+            random['link'] = str(entry['link'])
         if 'seed' in entry:
-            out['seed'] = _seed(source, 'pushes.seed', entry['seed'])
-        return out
+            random['seed'] = _seed(source, 'pushes.seed', entry['seed'])
+        return random
     valid = ('pushes is a list of {time: s >= 0, link: name (root link by default), '
              'impulse: [x, y, z] N s} or a random form {count, impulse, time, link, seed}')
     if not isinstance(value, list):
         _fail(source, 'pushes', f'expected a list or a mapping, got {value!r}', valid)
-    out = []
+    out: list[dict[str, Any]] = []
     for i, push in enumerate(value):
         key = f'pushes[{i}]'
         push = _mapping(source, key, push, PUSH_KEYS, valid, required=('time', 'impulse'))
-        item = {'time': _number(source, f'{key}.time', push['time'], valid, minimum=0.0),
-                'impulse': _vector(source, f'{key}.impulse', push['impulse'], 3, valid)}
+        item: dict[str, Any] = {
+            'time': _number(source, f'{key}.time', push['time'], valid, minimum=0.0),
+            'impulse': _vector(source, f'{key}.impulse', push['impulse'], 3, valid)}
         if push.get('link') is not None:
             item['link'] = str(push['link'])
         out.append(item)
     return out
 
 
-def _terrain(source, value):
+def _terrain(source: str, value: object) -> dict[str, Any]:
     valid = ('terrain is {heightfield: {amplitude, wavelength, seed, half_size}, '
              'boxes: [{center, half_extents, yaw}], slope: {angle}}')
     entry = _mapping(source, 'terrain', value, TERRAIN_KEYS, valid)
-    out = {}
+    out: dict[str, Any] = {}
     if entry.get('heightfield') is not None:
         hv = ('terrain.heightfield is {amplitude: m >= 0, wavelength: m > 0, seed: int, '
               'half_size: [m, m] (25 wavelengths by default)}')
         hf = _mapping(source, 'terrain.heightfield', entry['heightfield'], HEIGHTFIELD_KEYS, hv,
                       required=('amplitude', 'wavelength'))
-        item = {'amplitude': _number(source, 'terrain.heightfield.amplitude', hf['amplitude'], hv,
-                                     minimum=0.0),
-                'wavelength': _number(source, 'terrain.heightfield.wavelength', hf['wavelength'],
-                                      hv, positive=True)}
+        item: dict[str, Any] = {
+            'amplitude': _number(source, 'terrain.heightfield.amplitude', hf['amplitude'], hv,
+                                 minimum=0.0),
+            'wavelength': _number(source, 'terrain.heightfield.wavelength', hf['wavelength'],
+                                  hv, positive=True)}
         if 'half_size' in hf:
             item['half_size'] = _vector(source, 'terrain.heightfield.half_size', hf['half_size'],
                                         2, hv)
@@ -379,9 +400,10 @@ def _terrain(source, value):
         for i, box in enumerate(entry['boxes']):
             key = f'terrain.boxes[{i}]'
             box = _mapping(source, key, box, BOX_KEYS, bv, required=('center', 'half_extents'))
-            item = {'center': _vector(source, f'{key}.center', box['center'], 3, bv),
-                    'half_extents': _vector(source, f'{key}.half_extents', box['half_extents'],
-                                            3, bv)}
+            item = {
+                'center': _vector(source, f'{key}.center', box['center'], 3, bv),
+                'half_extents': _vector(source, f'{key}.half_extents', box['half_extents'], 3,
+                                        bv)}
             if min(item['half_extents']) <= 0:
                 _fail(source, f'{key}.half_extents', 'must be > 0', bv)
             if 'yaw' in box:
