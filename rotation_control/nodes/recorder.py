@@ -5,15 +5,16 @@
 The graph's topics into an MCAP file (``record:=PATH.mcap``) and/or a live Foxglove view
 (``view:=true``), as ``ros2 bag record`` and a Foxglove bridge would.
 
-Subscribes to every topic of :data:`GRAPH_TOPICS` whose message package is installed, with the
-publishers' QoS (latched topics transient local, so a late start still gets
-``/robot_description``), and writes each message's CDR bytes as they came off DDS, log time = the
-message's own stamp (sim time). From the simulator's contact forces (``/ground_truth/contacts``),
-the base pose and the joint states of one tick it adds what the graph has no message for: a
-``geometry_msgs/WrenchStamped`` per touching geometry on ``/contact_forces/<geometry>`` and
-arrows on ``/contact_markers`` (:class:`rotation_control.recording.run_topics.RunTopics`), the
-same as ``rotation-control run --mcap``. At shutdown (SIGINT) the file gets its summary; if the
-process is killed, the file holds every chunk written until then (one at least every 0.5 s).
+Subscribes to every topic of :data:`rotation_control.recording.topic_table.TOPICS` that the graph
+publishes and whose message package is installed, with the publishers' QoS (latched topics
+transient local, so a late start still gets ``/robot_description``), and writes each message's
+CDR bytes as they came off DDS, log time = the message's own stamp (sim time). From the
+simulator's contact forces (``/ground_truth/contacts``), the base pose and the joint states of
+one tick it adds what the graph has no message for: a ``geometry_msgs/WrenchStamped`` per
+touching geometry on ``/contact_forces/<geometry>`` and arrows on ``/contact_markers``
+(:class:`rotation_control.recording.run_topics.RunTopics`), the same as ``rotation-control run
+--mcap``. At shutdown (SIGINT) the file gets its summary; if the process is killed, the file
+holds every chunk written until then (one at least every 0.5 s).
 """
 import importlib
 import json
@@ -40,41 +41,6 @@ QUEUE_DEPTH = 20000   # messages per topic the recorder's subscriptions hold unt
 # s: at a stop, take queued messages until none came for DRAIN_QUIET, for at most DRAIN_LIMIT
 # (wall time)
 DRAIN_QUIET, DRAIN_LIMIT = 0.3, 10.0
-
-# topic -> (type, QoS role); every topic the graphs publish that a user would look at.
-GRAPH_TOPICS = {
-    '/robot_description': ('std_msgs/msg/String', 'latched'),
-    '/tf': ('tf2_msgs/msg/TFMessage', 'tf'),
-    '/tf_static': ('tf2_msgs/msg/TFMessage', 'latched'),
-    '/clock': ('rosgraph_msgs/msg/Clock', 'clock'),
-    '/joint_states': ('sensor_msgs/msg/JointState', 'state'),
-    '/joint_commands': ('sensor_msgs/msg/JointState', 'state'),
-    '/joint_command_gains': ('sensor_msgs/msg/JointState', 'latched'),
-    '/imu/data': ('sensor_msgs/msg/Imu', 'state'),
-    '/odom': ('nav_msgs/msg/Odometry', 'state'),
-    '/ground_truth/odom': ('nav_msgs/msg/Odometry', 'state'),
-    '/ground_truth/contacts': ('std_msgs/msg/String', 'state'),
-    '/rotation_indices/excursion': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_indices/excursion_orientation': ('geometry_msgs/msg/QuaternionStamped', 'state'),
-    '/rotation_indices/angular_momentum': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_indices/angular_velocity': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_indices/linear_momentum': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_indices/com': ('geometry_msgs/msg/PointStamped', 'state'),
-    '/rotation_targets/excursion': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_targets/angular_momentum': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_targets/angular_velocity': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_targets/com_velocity': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/active_contacts': ('std_msgs/msg/String', 'state'),
-    '/contact_supervisor/decisions': ('diagnostic_msgs/msg/DiagnosticStatus', 'state'),
-    '/wbc_controller/qp_status': ('diagnostic_msgs/msg/DiagnosticStatus', 'state'),
-    '/behavior/phase': ('std_msgs/msg/String', 'latched'),
-    '/behavior/reference_pose': ('sensor_msgs/msg/JointState', 'latched'),
-    '/flight_plan/path': ('nav_msgs/msg/Path', 'latched'),
-    '/flight_plan/centroidal_target': ('nav_msgs/msg/Odometry', 'state'),
-    '/flight_plan/stage': ('std_msgs/msg/String', 'latched'),
-    '/flight_plan/end_effector_targets': ('geometry_msgs/msg/PoseArray', 'latched'),
-    '/diagnostics': ('diagnostic_msgs/msg/DiagnosticArray', 'diagnostics'),
-}
 
 
 def message_class(msg_type):
@@ -153,7 +119,8 @@ class RecorderNode(Node):
 
         from rotation_control.model import RobotModel
         from rotation_control.nodes import qos
-        from rotation_control.recording.run_topics import WRENCH_TYPE, RunTopics
+        from rotation_control.recording.run_topics import RunTopics
+        from rotation_control.recording.topic_table import DERIVED, TOPICS, WRENCH_TYPE
         self._deserialize = deserialize_message
         self.robot = RobotModel.load(self.p('robot'))
         self.derived = RunTopics(self.robot, odom_frame=self.p('odom_frame'))
@@ -175,20 +142,24 @@ class RecorderNode(Node):
                                  reliability=p.reliability, durability=p.durability)
                 for role, p in (('state', qos.STATE), ('tf', qos.TF),
                                 ('diagnostics', qos.DIAGNOSTICS))}
-        profiles = dict(deep, latched=qos.LATCHED, clock=qos.CLOCK)
+        profiles = dict(deep, latched=qos.LATCHED)
         self.types = {}
         self.subs = []
-        for topic, (msg_type, role) in GRAPH_TOPICS.items():
+        for topic, (msg_type, role) in TOPICS.items():
+            if topic in DERIVED:
+                continue
             cls = message_class(msg_type)
             if cls is None:
                 self.get_logger().warning(f'{topic}: {msg_type} is not installed; not recorded')
                 continue
-            self._add(topic, msg_type, 'state' if role == 'clock' else role)
+            self._add(topic, msg_type, role)
+            profile = qos.CLOCK if topic == '/clock' else profiles[role]   # as the publisher's
             self.subs.append(self.create_subscription(
-                cls, topic, self._callback(topic, msg_type, cls), profiles[role], raw=True))
+                cls, topic, self._callback(topic, msg_type, cls), profile, raw=True))
         for name in self.robot.contact_names:
             self._add(self.derived.contact_topic(name), WRENCH_TYPE, 'state')
-        self._add('/contact_markers', 'visualization_msgs/msg/MarkerArray', 'state')
+        for topic in DERIVED:
+            self._add(topic, *TOPICS[topic])
         self.sync = StampSync(('contacts', 'odom', 'joints', 'active'), self._on_contacts)
         self._joint_index = None
 

@@ -35,36 +35,12 @@ import numpy as np
 import pinocchio as pin
 
 from rotation_control.model.link_transforms import LinkTransforms
+from rotation_control.recording.topic_table import RUN_TOPICS, TOPICS, WRENCH_TYPE
 
-# topic -> (type, QoS role); the per-contact topics are added per robot.
-FIXED_TOPICS = {
-    '/robot_description': ('std_msgs/msg/String', 'latched'),
-    '/behavior/phase': ('std_msgs/msg/String', 'latched'),
-    '/tf_static': ('tf2_msgs/msg/TFMessage', 'latched'),
-    '/tf': ('tf2_msgs/msg/TFMessage', 'tf'),
-    '/clock': ('rosgraph_msgs/msg/Clock', 'state'),
-    '/joint_states': ('sensor_msgs/msg/JointState', 'state'),
-    '/odom': ('nav_msgs/msg/Odometry', 'state'),
-    '/rotation_indices/excursion': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_indices/angular_momentum': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_indices/angular_velocity': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_indices/linear_momentum': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_indices/com': ('geometry_msgs/msg/PointStamped', 'state'),
-    '/rotation_targets/excursion': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_targets/angular_momentum': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_targets/angular_velocity': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/rotation_targets/com_velocity': ('geometry_msgs/msg/Vector3Stamped', 'state'),
-    '/contact_markers': ('visualization_msgs/msg/MarkerArray', 'state'),
-    '/active_contacts': ('std_msgs/msg/String', 'state'),
-    '/contact_supervisor/decisions': ('diagnostic_msgs/msg/DiagnosticStatus', 'state'),
-    '/wbc_controller/qp_status': ('diagnostic_msgs/msg/DiagnosticStatus', 'state'),
-    '/diagnostics': ('diagnostic_msgs/msg/DiagnosticArray', 'diagnostics'),
-}
 INDICES = {'excursion': 'phi', 'angular_momentum': 'H', 'angular_velocity': 'omega',
            'linear_momentum': 'L'}
 TARGETS = {'excursion': 'phi_target', 'angular_momentum': 'H_target',
            'angular_velocity': 'omega_target', 'com_velocity': 'com_velocity_target'}
-WRENCH_TYPE = 'geometry_msgs/msg/WrenchStamped'
 OK, WARN, ERROR = 0, 1, 2   # diagnostic_msgs/DiagnosticStatus levels (bytes)
 
 
@@ -134,7 +110,7 @@ class RunTopics:
 
     def topics(self):
         """{topic: (type, QoS role)} of everything this may publish."""
-        out = dict(FIXED_TOPICS)
+        out = {topic: TOPICS[topic] for topic in RUN_TOPICS}
         if not self.publish_tf:
             del out['/tf'], out['/tf_static']
         if not self.publish_description:
