@@ -9,11 +9,13 @@ back_flip:
     takeoff: {duration: 0.30, steps: 20}   # s, RK4 steps
     flight: {duration: 0.40}               # s, ballistic
     landing: {duration: 0.30, steps: 20}   # s, RK4 steps
-  splines:                    # B-spline control points per stage (Appendix B: pf, pe, pv)
+  splines:                    # B-spline control points per stage (Appendix B: pf, pe, pv); each
+                              # optional (code default: planner/trajectory_problem.py SPLINE_POINTS)
     force_points: 7
     radii_points: 5
     rotation_points: 5
-  weights:
+  weights:                    # Wy [1/u^2, u: each state component's unit] required; the three Wu
+                              # optional (code default: trajectory_problem.py EFFORT_WEIGHTS)
     boundary: 1.0e+4          # Wy at fixed ends (y0, ya, y1): meet the phase transitions
     estimate: 1.0e+3          # Wy at the landing's start: the touch-down reference, estimated
     path: 1.0e-2              # Wy at interior knots: loose tracking of the reference

@@ -12,7 +12,7 @@ import numpy as np
 from rotation_control.config_files import load_yaml, require
 from rotation_control.errors import ConfigError, unknown_choice
 from rotation_control.planner.solvers import SOLVERS
-from rotation_control.planner.trajectory_problem import INTEGRATORS
+from rotation_control.planner.trajectory_problem import EFFORT_WEIGHTS, INTEGRATORS, SPLINE_POINTS
 
 
 @dataclass
@@ -48,6 +48,20 @@ def _vector(entry: Mapping[str, Any], key: str, where: str, size: int = 3) -> np
     if value.shape != (size,):
         raise ConfigError(f'{where}: {key} must be {size} numbers, got {value.tolist()}')
     return value
+
+
+STATE_WEIGHTS = ('boundary', 'estimate', 'path')   # Wy keys a planner config must give
+
+
+def _with_defaults(given, defaults, required, where):
+    """`given` over the code's `defaults`; ConfigError on a missing `required` or unknown key."""
+    for key in required:
+        require(given, key, where)
+    valid = (*required, *defaults)
+    for key in given:
+        if key not in valid:
+            raise unknown_choice('key', key, valid, where)
+    return dict(defaults, **given)
 
 
 @dataclass
@@ -97,12 +111,14 @@ class FlightSpec:
         steps = {s: int(require(stages[s], 'steps', f'{where}.stages.{s}'))
                  for s in ('takeoff', 'landing')}
         bounds = entry.get('com_distance')
+        splines = _with_defaults(entry.get('splines') or {}, SPLINE_POINTS, (), f'{where}.splines')
+        weights = _with_defaults(require(entry, 'weights', where), EFFORT_WEIGHTS, STATE_WEIGHTS,
+                                 f'{where}.weights')
         return cls(name=name, solver=solver, integrator=integrator,
                    friction=float(require(entry, 'friction', where)),
                    com_distance=None if bounds is None else tuple(float(b) for b in bounds),
                    durations=durations, steps=steps,
-                   splines=dict(require(entry, 'splines', where)),
-                   weights=dict(require(entry, 'weights', where)),
+                   splines=splines, weights=weights,
                    start_pose=require(entry, 'start_pose', where),
                    end_pose=require(entry, 'end_pose', where),
                    reference=dict(require(entry, 'reference', where)),

@@ -27,6 +27,14 @@ from rotation_control.planner.bspline import UniformCubicBSpline
 from rotation_control.planner.centroidal_model import COM, GRAVITY, STATE_SIZE, state_rate
 
 INTEGRATORS = ('hermite_simpson', 'rk4', 'euler')
+# The code's defaults where a planner config (config/flight_planner.yaml: `splines`, `weights`)
+# is silent; a behavior's entry there sets them.
+SPLINE_POINTS = {'force_points': 8, 'radii_points': 6, 'rotation_points': 6}   # pf, pe, pv
+EFFORT_WEIGHTS = {   # Wu on the control points: effort traded against tracking
+    'force': 1e-4,          # [1/N^2] on the contact forces
+    'radii_rate': 1.0,      # [s^2/m^2] on the ellipsoid radii rate (inertia shaping)
+    'rotation_rate': 0.1,   # [s^2/rad^2] on the ellipsoid rotation-vector rate
+}
 
 
 # y_dot of the states Yk (18, K) under forces (3n, K), e_dot (3, K) and v_dot (3, K)
@@ -53,9 +61,11 @@ class TrajectoryProblem:
         reference: yhat_j, shape (m + 1, 18).
         state_weights: diagonal of Wy_j, shape (m + 1, 18); large at j = 0 and j = m to meet the
             phase's start and end states, small elsewhere (tracking the reference loosely).
-        force_points, radii_points, rotation_points: B-spline control point counts pf, pe, pv.
+        force_points, radii_points, rotation_points: B-spline control point counts pf, pe, pv
+            (default :data:`SPLINE_POINTS`).
         force_weight: Wu on force control points [1/N^2]: trades effort against tracking.
-        radii_rate_weight [s^2/m^2], rotation_rate_weight [s^2/rad^2]: Wu on inertia shaping.
+        radii_rate_weight [s^2/m^2], rotation_rate_weight [s^2/rad^2]: Wu on inertia shaping
+            (the three Wu default to :data:`EFFORT_WEIGHTS`).
         friction: Coulomb coefficient mu of the pyramid |f_t|_inf <= mu f_n (normal = world z).
         support: point the CM distance is measured from [m], shape (3,).
         com_distance: (c_min, c_max) [m] or None for no bound.
@@ -70,12 +80,12 @@ class TrajectoryProblem:
     reference: np.ndarray
     state_weights: np.ndarray
     friction: float
-    force_points: int = 8
-    radii_points: int = 6
-    rotation_points: int = 6
-    force_weight: float = 1e-4
-    radii_rate_weight: float = 1.0
-    rotation_rate_weight: float = 0.1
+    force_points: int = SPLINE_POINTS['force_points']
+    radii_points: int = SPLINE_POINTS['radii_points']
+    rotation_points: int = SPLINE_POINTS['rotation_points']
+    force_weight: float = EFFORT_WEIGHTS['force']
+    radii_rate_weight: float = EFFORT_WEIGHTS['radii_rate']
+    rotation_rate_weight: float = EFFORT_WEIGHTS['rotation_rate']
     support: np.ndarray = field(default_factory=lambda: np.zeros(3))
     com_distance: tuple[float, float] | None = None
     integrator: str = 'hermite_simpson'
