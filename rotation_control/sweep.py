@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from rotation_control.errors import ConfigError, RotationControlError, unknown_choice
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
 
 
 def trial_task(i, behavior, sim, spec, duration, robot, control_rate, base_seed):
@@ -93,7 +94,8 @@ def check_arguments(behavior, sim, trials, workers, spec, robot, base_seed):
 
 
 def run_sweep(behavior, trials, spec, sim, out, workers=None, scheduler=None, duration=20.0,
-              robot='humanoid.yaml', control_rate=60.0, base_seed=0, progress=True, command=None):
+              robot='humanoid.yaml', control_rate=DEFAULT_CONTROL_RATE, base_seed=0, progress=True,
+              command=None):
     """Run the sweep.
 
     Write ``out/trials/trial_NNN.npz``, ``out/summary.json`` and ``out/summary.png``; return the

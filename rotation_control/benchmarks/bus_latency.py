@@ -21,6 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
+
 NAME = 'bus_latency'
 HELP = 'reply latency of the emulated servo bus (MuJoCo physics) under a CPU hog'
 THRESHOLDS_MS = (4, 10, 20, 30, 50, 100)
@@ -30,7 +32,7 @@ def add_arguments(parser):
     """Options of the latency benchmark."""
     parser.add_argument('--seconds', type=float, default=60.0, help='measured time [s]')
     parser.add_argument('--hog', type=int, default=2, help='busy-looping processes (default 2)')
-    parser.add_argument('--rate', type=float, default=60.0, help='tick rate [Hz]')
+    parser.add_argument('--rate', type=float, default=DEFAULT_CONTROL_RATE, help='tick rate [Hz]')
     parser.add_argument('--timeout', type=float, default=1.0, help='reply timeout used [s]')
     parser.add_argument('--config', default='servos.yaml', help='servo config')
     parser.add_argument('--physics', choices=['static', 'mujoco'], default='mujoco',

@@ -36,6 +36,7 @@ HELP = 'node graph: lockstep pipeline latency and real-time factor, 200 Hz deadl
 LOCKSTEP_TARGET = 5.0      # x real time
 FIRST_SECONDS = 10.0       # s of simulated time: the forward roll's test window
 MISS_RATE_TARGET = 0.005   # fraction of ticks
+LOCKSTEP_RATE = 60.0       # Hz, the lockstep runs' control rate (the figures' lockstep_60hz*)
 
 
 def add_arguments(parser):
@@ -177,7 +178,7 @@ class LineSink:
         """Nothing buffered."""
 
 
-def _lockstep_figures(stats, rate=60.0):
+def _lockstep_figures(stats, rate=LOCKSTEP_RATE):
     latency = [x * 1e-3 for x in stats.get('pipeline_latency_ms', [])]
     walls = stats.get('step_wall_s', [])
     ticks = int(FIRST_SECONDS * rate)
@@ -199,16 +200,15 @@ def run(args):
     domain = args.domain if args.domain is not None else 1 + os.getpid() % 100
     load_before = os.getloadavg()[0]   # the machine before our runs (they load it themselves)
     common = {'behavior': args.behavior, 'command_timeout': '0.25'}
-    separate = _run_graph({**common, 'control_rate': '60'}, args.duration,
-                          args.startup_timeout, domain)
-    composed = _run_graph({**common, 'control_rate': '60', 'composed': 'true'}, args.duration,
+    stepped = {**common, 'control_rate': f'{LOCKSTEP_RATE:g}'}
+    separate = _run_graph(stepped, args.duration, args.startup_timeout, domain)
+    composed = _run_graph({**stepped, 'composed': 'true'}, args.duration,
                           args.startup_timeout, domain)
     free = _run_graph({**common, 'control_rate': '200', 'lockstep': 'false'}, args.duration,
                       args.startup_timeout, domain)
     free_composed = _run_graph({**common, 'control_rate': '200', 'lockstep': 'false',
                                 'composed': 'true'}, args.duration, args.startup_timeout, domain)
-    staged = _run_graph({**common, 'control_rate': '60'}, args.duration, args.startup_timeout,
-                        domain, probe=True)
+    staged = _run_graph(stepped, args.duration, args.startup_timeout, domain, probe=True)
     alone = _run_graph({**common, 'control_rate': '200', 'lockstep': 'false'}, args.duration,
                        args.startup_timeout, domain, only=('hardware_interface',))
     realtime = _run_graph({**common, 'control_rate': '200', 'lockstep': 'false',

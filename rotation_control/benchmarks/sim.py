@@ -16,6 +16,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from rotation_control.benchmarks.timing import summarize
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
 
 NAME = 'sim'
 HELP = 'steps/s and real-time factor of the LCP simulator and MuJoCo on the same scenes'
@@ -28,7 +29,8 @@ def add_arguments(parser):
     parser.add_argument('--steps', type=int, default=600, help='timed steps per scene and backend')
     parser.add_argument('--scenes', default=','.join(SCENES),
                         help=f'comma-separated: {", ".join(SCENES)}')
-    parser.add_argument('--control-rate', type=float, default=60.0, help='control rate [Hz]')
+    parser.add_argument('--control-rate', type=float, default=DEFAULT_CONTROL_RATE,
+                        help='control rate [Hz]')
     parser.add_argument('--robot', default='humanoid', metavar='NAME|PATH',
                         help='robot: a name (humanoid = RC-1, hc1 = HC-1) or a robot config path')
     parser.add_argument('--stability', action='store_true',

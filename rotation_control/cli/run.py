@@ -8,6 +8,7 @@ import numpy as np
 
 from rotation_control.behaviors import BEHAVIORS
 from rotation_control.sim import BACKENDS
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
 
 
 def add_common_arguments(parser):
@@ -15,7 +16,8 @@ def add_common_arguments(parser):
     parser.add_argument('--sim', default='mujoco', help=f'simulator: {", ".join(BACKENDS)}')
     parser.add_argument('--robot', default='humanoid', metavar='NAME|PATH',
                         help='robot: a name (humanoid = RC-1, hc1 = HC-1) or the path of a robot config YAML')
-    parser.add_argument('--control-rate', type=float, default=60.0, help='control rate [Hz]')
+    parser.add_argument('--control-rate', type=float, default=DEFAULT_CONTROL_RATE,
+                        help='control rate [Hz]')
     parser.add_argument('--seed', type=int, default=0, help='random seed')
 
 

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from rotation_control.behaviors import BEHAVIORS
 from rotation_control.sim import BACKENDS
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
 
 
 def register(sub):
@@ -28,7 +29,8 @@ def register(sub):
     parser.add_argument('--out', type=Path, required=True, help='output folder')
     parser.add_argument('--duration', type=float, default=20.0, help='simulated time per trial [s]')
     parser.add_argument('--robot', default='humanoid.yaml', help='robot config (config/ name or path)')
-    parser.add_argument('--control-rate', type=float, default=60.0, help='control rate [Hz]')
+    parser.add_argument('--control-rate', type=float, default=DEFAULT_CONTROL_RATE,
+                        help='control rate [Hz]')
     parser.add_argument('--seed', type=int, default=0,
                         help='base seed: trial i uses each random entry seed (or this) + i')
     parser.add_argument('--no-progress', action='store_true', help='no progress bar')

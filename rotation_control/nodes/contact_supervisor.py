@@ -21,11 +21,12 @@ from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
 from rotation_control.nodes.runtime import Parameters
 from rotation_control.nodes.tick_inputs import subscribe_tick
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
 
 PARAMETERS = {
     'robot': ('humanoid', 'robot: a name (humanoid, hc1) or the path of a robot config YAML'),
     'behavior': ('hold', 'behavior whose contact strategy is supervised'),
-    'control_rate': (60.0, 'control rate [Hz] (the QP time step)'),
+    'control_rate': (DEFAULT_CONTROL_RATE, 'control rate [Hz] (the QP time step)'),
     'sim': ('', "simulator the robot is in (mujoco | lcp; '' on a robot): picks the "
             "behavior's by_sim settings"),
     'touch_height': (0.005, 'behaviors without a QP: touching below this height [m]'),

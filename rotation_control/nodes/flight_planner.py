@@ -41,13 +41,15 @@ from rotation_control.errors import RotationControlError
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
 from rotation_control.nodes.runtime import Parameters, diagnostic_array
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
 
 PARAMETERS = {  # name: (default, description with units); read at each (re-)plan
     'robot': ('humanoid', 'robot: a name (humanoid, hc1) or the path of a robot config YAML'),
     'behavior': ('back_flip', 'entry of the planner config'),
     'planner_config': ('flight_planner.yaml', 'planner config, a config/ name or a path'),
     'solver': ('', "'' (the config's), ipopt or gauss_newton"),
-    'rate': (60.0, 'rate [Hz] of /flight_plan/centroidal_target along the timeline'),
+    'rate': (DEFAULT_CONTROL_RATE,
+             'rate [Hz] of /flight_plan/centroidal_target along the timeline'),
     'odom_frame': ('odom', 'world frame id (REP-105)'),
     'diagnostics_period': (1.0, 'period of /diagnostics [s], wall time'),
 }

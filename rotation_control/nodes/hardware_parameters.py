@@ -2,13 +2,14 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The parameters of the `hardware_interface` node: defaults, units and their checks."""
 from rotation_control.errors import RotationControlError
+from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
 
 BACKENDS = ('mujoco', 'lcp', 'dynamixel')
 PARAMETERS = {  # name: (default, description with units)
     'backend': ('mujoco', 'mujoco | lcp (simulators) | dynamixel (the servo bus)'),
     'robot': ('humanoid', 'robot: a name (humanoid, hc1) or the path of a robot config YAML'),
     'behavior': ('hold', 'behavior whose initial state the simulator starts in'),
-    'control_rate': (60.0, 'control rate [Hz]'),
+    'control_rate': (DEFAULT_CONTROL_RATE, 'control rate [Hz]'),
     'lockstep': (True, 'simulation only: step when the command for the tick has arrived'),
     'command_timeout': (0.25, 'lockstep: wall time to wait for a command [s]'),
     'stale_ticks': (3, 'free-running: a command is used for at most this many ticks'),

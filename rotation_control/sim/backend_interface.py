@@ -17,7 +17,8 @@ import numpy as np
 if TYPE_CHECKING:
     from rotation_control.model import RobotModel
 
-DEFAULT_CONTROL_DT = 1.0 / 60.0  # [s], the paper's 60 Hz
+DEFAULT_CONTROL_RATE = 60.0  # [Hz], the paper's: where no argument or parameter sets one
+DEFAULT_CONTROL_DT = 1.0 / DEFAULT_CONTROL_RATE  # [s]
 
 
 def actuator_torque(robot: RobotModel, tau: np.ndarray) -> np.ndarray:
