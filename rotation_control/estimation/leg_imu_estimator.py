@@ -14,6 +14,8 @@ a ballistic arc. Frames: world = odom (REP-105), twist in the base frame, as in 
 import numpy as np
 import pinocchio as pin
 
+FLIGHT_ACCEL = 2.0   # [m/s^2] specific force below which the robot is in flight (free fall: ~0)
+
 
 class LegImuEstimator:
     """Base pose and twist of `robot` from IMU readings and joint angles.
@@ -23,7 +25,7 @@ class LegImuEstimator:
         flight_accel: specific-force norm below which the robot is taken to be in flight [m/s^2].
     """
 
-    def __init__(self, robot, flight_accel=2.0):
+    def __init__(self, robot, flight_accel=FLIGHT_ACCEL):
         self.robot = robot
         self.flight_accel = float(flight_accel)
         self.contacts = [c for c in robot.contacts if not c.is_head]

@@ -20,6 +20,8 @@ from rotation_control.control.wbc_controller import hold_position
 from rotation_control.indices import AngularExcursion
 from rotation_control.nodes.conversions import quat_to_matrix
 
+TOUCH_HEIGHT = 0.005   # [m] behaviors without a QP: geometry this close to the ground touches
+
 
 def excursion_from(vector, quat_xyzw):
     """The core AngularExcursion from its published vector [rad] and orientation."""
@@ -32,10 +34,10 @@ class BehaviorStep:
     Args:
         behavior: a behavior of :mod:`rotation_control.behaviors`.
         touch_height: ``hold``-like behaviors: geometry whose lowest point is below this height
-            above the ground counts as touching [m].
+            above the ground counts as touching [m] (default :data:`TOUCH_HEIGHT`).
     """
 
-    def __init__(self, behavior, touch_height=0.005):
+    def __init__(self, behavior, touch_height=TOUCH_HEIGHT):
         self.behavior = behavior
         self.robot = behavior.robot
         self.qp = getattr(behavior, 'controller', None)

@@ -19,6 +19,7 @@ from std_msgs.msg import String
 
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
+from rotation_control.nodes.behavior_steps import TOUCH_HEIGHT
 from rotation_control.nodes.runtime import Parameters
 from rotation_control.nodes.tick_inputs import subscribe_tick
 from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
@@ -29,7 +30,7 @@ PARAMETERS = {
     'control_rate': (DEFAULT_CONTROL_RATE, 'control rate [Hz] (the QP time step)'),
     'sim': ('', "simulator the robot is in (mujoco | lcp; '' on a robot): picks the "
             "behavior's by_sim settings"),
-    'touch_height': (0.005, 'behaviors without a QP: touching below this height [m]'),
+    'touch_height': (TOUCH_HEIGHT, 'behaviors without a QP: touching below this height [m]'),
 }
 
 

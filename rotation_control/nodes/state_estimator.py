@@ -23,6 +23,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import Imu, JointState
 
 from rotation_control.errors import RotationControlError
+from rotation_control.estimation.leg_imu_estimator import FLIGHT_ACCEL
 from rotation_control.indices import AngularExcursion, centroidal_state
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
@@ -35,7 +36,7 @@ PARAMETERS = {
     'ground_truth': (False, 'use /ground_truth/odom (simulation) instead of IMU + leg kinematics'),
     'orientation_source': ('imu', 'imu (/imu/data) | flat_foot (no IMU: the lowest foot is '
                            'flat on the ground z = 0)'),
-    'flight_accel': (2.0, 'specific force below which the robot is in flight [m/s^2]'),
+    'flight_accel': (FLIGHT_ACCEL, 'specific force below which the robot is in flight [m/s^2]'),
     'odom_frame': ('odom', 'world frame id (REP-105)'),
     'base_frame': ('base_link', 'floating-base frame id'),
     'publish_tf': (True, 'publish odom -> base_link and the links on /tf (needs tf2_msgs)'),
