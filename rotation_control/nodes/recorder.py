@@ -27,13 +27,14 @@ from rclpy.node import Node
 
 from rotation_control.nodes.runtime import Parameters
 from rotation_control.nodes.stamp_sync import StampSync
+from rotation_control.recording.live_view import DEFAULT_HOST, DEFAULT_PORT
 
 PARAMETERS = {
     'robot': ('humanoid.yaml', 'robot config, a config/ name or a path (for the contact arrows)'),
     'mcap_path': ('', "MCAP file to write ('' = none)"),
     'view': (False, 'serve the topics to Foxglove over WebSocket'),
-    'view_host': ('127.0.0.1', 'live view address (loopback by default)'),
-    'view_port': (8765, 'live view TCP port'),
+    'view_host': (DEFAULT_HOST, 'live view address (loopback by default)'),
+    'view_port': (DEFAULT_PORT, 'live view TCP port'),
     'odom_frame': ('odom', 'world frame id (REP-105) of the contact wrenches and arrows'),
 }
 

@@ -9,13 +9,14 @@ Declared here once instead of in each ``config/graphs/*.yaml``, so a new graph h
 A graph file may declare an argument of the same name itself; then its own stays.
 """
 from rotation_control.errors import ConfigError
+from rotation_control.recording.live_view import DEFAULT_HOST, DEFAULT_PORT
 
 ARGUMENTS = {
     'record': {'default': '', 'description': "MCAP file to record the graph's topics to "
                                              "('' = none; rosbag2 layout, docs/recording.md)"},
     'view': {'default': False, 'description': 'serve the topics live to Foxglove (WebSocket)'},
-    'view_host': {'default': '127.0.0.1', 'description': 'live view address (loopback)'},
-    'view_port': {'default': 8765, 'description': 'live view TCP port'},
+    'view_host': {'default': DEFAULT_HOST, 'description': 'live view address (loopback)'},
+    'view_port': {'default': DEFAULT_PORT, 'description': 'live view TCP port'},
 }
 
 
@@ -42,8 +43,8 @@ def processes(graph, values, specs=()):
         raise ConfigError(f"{graph.path}: record:={record}: the recording's name must end in "
                           ".mcap (e.g. record:=output/sim_roll.mcap), or record:='' for none")
     params = {'use_sim_time': True, 'mcap_path': record, 'view': view,
-              'view_host': str(values.get('view_host', '127.0.0.1')),
-              'view_port': int(values.get('view_port', 8765))}
+              'view_host': str(values.get('view_host', DEFAULT_HOST)),
+              'view_port': int(values.get('view_port', DEFAULT_PORT))}
     if 'robot' in values:
         params['robot'] = values['robot']
     for spec in specs:   # the simulator's first tick waits for the recorder: no tick is lost

@@ -13,7 +13,7 @@ import threading
 from rotation_control.errors import ConfigError
 from rotation_control.recording.msg_definitions import full_definition
 
-DEFAULT_HOST, DEFAULT_PORT = '127.0.0.1', 8765
+DEFAULT_HOST, DEFAULT_PORT = '127.0.0.1', 8765   # loopback only; Foxglove's usual port
 
 
 class LiveView:

@@ -9,6 +9,7 @@ import time
 from pathlib import Path
 
 from rotation_control.errors import ConfigError
+from rotation_control.recording.live_view import DEFAULT_HOST, DEFAULT_PORT
 
 
 def add_arguments(parser):
@@ -18,8 +19,8 @@ def add_arguments(parser):
                        help='also record the run as ROS 2 messages in an MCAP file (rosbag2 layout)')
     group.add_argument('--view', action='store_true',
                        help='serve the run live to Foxglove over WebSocket (paced to real time)')
-    group.add_argument('--view-host', default='127.0.0.1', help='live view address (loopback)')
-    group.add_argument('--view-port', type=int, default=8765, help='live view TCP port')
+    group.add_argument('--view-host', default=DEFAULT_HOST, help='live view address (loopback)')
+    group.add_argument('--view-port', type=int, default=DEFAULT_PORT, help='live view TCP port')
     group.add_argument('--no-tf', action='store_true',
                        help='leave /tf, /tf_static and /robot_description out (a robot_state_publisher '
                             'of your own provides them)')
@@ -34,7 +35,7 @@ def check(args):
                               "(e.g. --mcap output/run.mcap)")
         if path.exists() and path.is_dir():
             raise ConfigError(f'--mcap {path}: is a folder; give a file name ending in .mcap')
-    port = getattr(args, 'view_port', 8765)
+    port = getattr(args, 'view_port', DEFAULT_PORT)
     if not 0 <= int(port) <= 65535:
         raise ConfigError(f'--view-port {port}: a TCP port is 0..65535 (0 picks a free one)')
 
