@@ -15,7 +15,7 @@ from pathlib import Path
 from rotation_control.benchmarks.timing import summarize
 from rotation_control.servo import wire_time
 from rotation_control.servo.bus_io import BusIO
-from rotation_control.servo.control_table import CURRENT_WRITE_BLOCK, READ_BLOCK
+from rotation_control.servo.control_table import BAUD_INDEX, CURRENT_WRITE_BLOCK, READ_BLOCK
 from rotation_control.servo.emulator_process import EmulatorProcess
 from rotation_control.servo.protocol import le
 
@@ -57,7 +57,7 @@ def measure(config, n, baudrate, repeat):
         with EmulatorProcess(config, link, pace=True, return_delay=0) as emu:
             ids = sorted(emu.call('bus', 'servos'))[:n]
             for servo_id in ids:
-                emu.call('servo', 'set', 'baud_rate', _baud_index(baudrate), servo_id=servo_id)
+                emu.call('servo', 'set', 'baud_rate', BAUD_INDEX[baudrate], servo_id=servo_id)
             bus = BusIO(str(link), baudrate, timeout_ms=20.0)
             goal = {i: le(0, 2) for i in ids}
             address, length = READ_BLOCK
@@ -83,11 +83,6 @@ def measure(config, n, baudrate, repeat):
     if times:
         figures['max_rate_hz'] = 1e3 / figures['median_ms']
     return figures
-
-
-def _baud_index(baudrate):
-    from rotation_control.servo.control_table import BAUD_RATES
-    return {v: k for k, v in BAUD_RATES.items()}[baudrate]
 
 
 def run(args):

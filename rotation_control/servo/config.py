@@ -12,12 +12,14 @@ from dataclasses import dataclass, field
 
 from rotation_control.config_files import load_yaml
 from rotation_control.errors import ConfigError, unknown_choice
-from rotation_control.servo.control_table import BAUD_RATES, OperatingMode, load_models, model
+from rotation_control.servo.control_table import (BAUD_RATES, DEFAULT_BAUDRATE, OperatingMode,
+                                                  load_models, model)
 
 MODES = {'current': OperatingMode.CURRENT,
          'current_based_position': OperatingMode.CURRENT_BASED_POSITION}
 SAFE_STATES = ('torque_off', 'hold')
 MIN_ID, MAX_ID = 0, 252          # Protocol 2.0: 253 is reserved, 254 broadcast
+DEFAULT_PORT = '/dev/ttyUSB0'    # where the servo config names no `port`
 
 
 @dataclass(frozen=True)
@@ -116,7 +118,7 @@ def load_bus_config(path='servos.yaml', models=None, port=None, baudrate=None):
         twice = sorted({i for i in ids if ids.count(i) > 1})
         raise ConfigError(f'duplicate servo IDs in {where}: {twice} are each given to more than '
                           f'one joint; every joint needs its own ID in {MIN_ID}..{MAX_ID}')
-    baud = int(data.get('baudrate', 1_000_000))
+    baud = int(data.get('baudrate', DEFAULT_BAUDRATE))
     if baud not in BAUD_RATES.values():
         raise unknown_choice('baudrate', baud, BAUD_RATES.values(), where)
     settings = dict(data.get('driver') or {})
@@ -126,4 +128,4 @@ def load_bus_config(path='servos.yaml', models=None, port=None, baudrate=None):
         driver = DriverSettings(**settings)
     except TypeError as exc:
         raise ConfigError(f'bad driver settings in {where}: {exc}') from exc
-    return BusConfig(str(data.get('port', '/dev/ttyUSB0')), baud, joints, driver)
+    return BusConfig(str(data.get('port', DEFAULT_PORT)), baud, joints, driver)

@@ -129,6 +129,9 @@ RETURN_DELAY_UNIT = 2e-6   # s per count
 # Baud Rate(8) register values and the bit rates they select [bit/s].
 BAUD_RATES = {0: 9600, 1: 57600, 2: 115200, 3: 1_000_000, 4: 2_000_000, 5: 3_000_000,
               6: 4_000_000, 7: 4_500_000}
+DEFAULT_BAUD_INDEX = 3   # Baud Rate(8) where neither servo config nor caller names one: 1 Mbps
+DEFAULT_BAUDRATE = BAUD_RATES[DEFAULT_BAUD_INDEX]   # [bit/s]
+BAUD_INDEX = {rate: index for index, rate in BAUD_RATES.items()}   # bit/s -> Baud Rate(8)
 
 
 class OperatingMode(enum.IntEnum):

@@ -7,7 +7,8 @@ writes while torque is on, Goal Current beyond Current Limit is a Data Limit Err
 error in Shutdown(63) clears Torque Enable until a reboot, and every status packet carries the
 alert bit (0x80) while Hardware Error Status(70) is non-zero.
 """
-from rotation_control.servo.control_table import TABLE, TABLE_SIZE, ITEMS, HardwareError
+from rotation_control.servo.control_table import (DEFAULT_BAUD_INDEX, ITEMS, TABLE, TABLE_SIZE,
+                                                  HardwareError)
 from rotation_control.servo.protocol import ALERT, StatusError, from_le, le
 
 EMULATED_FIRMWARE = 46
@@ -16,7 +17,8 @@ EMULATED_FIRMWARE = 46
 class EmulatedServo:
     """Control table of one servo with ID `servo_id` of `model` (a ServoModel)."""
 
-    def __init__(self, servo_id, model, firmware=EMULATED_FIRMWARE, baud_index=3):
+    def __init__(self, servo_id, model, firmware=EMULATED_FIRMWARE,
+                 baud_index=DEFAULT_BAUD_INDEX):
         self.model = model
         self.firmware = firmware
         self.baud_index = baud_index

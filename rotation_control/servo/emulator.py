@@ -17,7 +17,8 @@ from dataclasses import dataclass
 
 from rotation_control.errors import ConfigError
 from rotation_control.servo import units
-from rotation_control.servo.control_table import BAUD_RATES, FAULT_NAMES, TABLE, OperatingMode
+from rotation_control.servo.control_table import (BAUD_INDEX, BAUD_RATES, FAULT_NAMES, TABLE,
+                                                  OperatingMode)
 from rotation_control.servo.emulated_servo import EmulatedServo
 from rotation_control.servo.protocol import (BROADCAST_ID, HEADER, STATUS, Instruction,
                                              StatusError, crc16, from_le, le, status_packet)
@@ -100,7 +101,7 @@ class ServoBus:
     @classmethod
     def from_config(cls, bus_config, physics=None, firmware=None):
         """Build the bus of a BusConfig: one servo per joint, at the config's baud rate."""
-        index = {v: k for k, v in BAUD_RATES.items()}[bus_config.baudrate]
+        index = BAUD_INDEX[bus_config.baudrate]
         servos = {}
         for joint in bus_config.joints:
             kwargs = {'firmware': firmware} if firmware else {}
