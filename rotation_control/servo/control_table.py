@@ -92,6 +92,7 @@ ITEMS = (
 TABLE = {item.name: item for item in ITEMS}
 BY_ADDRESS = {item.address: item for item in ITEMS}
 TABLE_SIZE = 147          # bytes 0..146 are emulated; indirect addresses are not
+EEPROM_SIZE = max(item.address + item.size for item in ITEMS if item.eeprom)   # 64: bytes 0..63
 
 
 def block(first, last=None):

@@ -7,8 +7,8 @@ writes while torque is on, Goal Current beyond Current Limit is a Data Limit Err
 error in Shutdown(63) clears Torque Enable until a reboot, and every status packet carries the
 alert bit (0x80) while Hardware Error Status(70) is non-zero.
 """
-from rotation_control.servo.control_table import (DEFAULT_BAUD_INDEX, ITEMS, TABLE, TABLE_SIZE,
-                                                  HardwareError)
+from rotation_control.servo.control_table import (DEFAULT_BAUD_INDEX, EEPROM_SIZE, ITEMS, TABLE,
+                                                  TABLE_SIZE, HardwareError)
 from rotation_control.servo.protocol import ALERT, StatusError, from_le, le
 
 EMULATED_FIRMWARE = 46
@@ -35,7 +35,7 @@ class EmulatedServo:
         self.set('id', servo_id)
         self.set('baud_rate', self.baud_index)
         self.set('current_limit', self.model.current_limit)
-        self._eeprom = bytes(self.memory[:64])
+        self._eeprom = bytes(self.memory[:EEPROM_SIZE])
 
     @property
     def id(self):
@@ -80,12 +80,12 @@ class EmulatedServo:
 
     def reboot(self):
         """Reboot: RAM back to initial values, EEPROM kept, hardware errors cleared."""
-        eeprom = bytes(self.memory[:64])
+        eeprom = bytes(self.memory[:EEPROM_SIZE])
         servo_id = self.id
         for item in ITEMS:
             if not item.eeprom:
                 self.set(item.name, item.initial)
-        self.memory[:64] = eeprom
+        self.memory[:EEPROM_SIZE] = eeprom
         self.set('id', servo_id)
         self.reboots += 1
         if self.persistent_error:
