@@ -18,9 +18,12 @@ parameters and remappings. A graph file has:
     ``{file: path}`` is the text of that file under the package's share folder (a URDF).
 ``processes``
     a list of ``{name, executable, package (default rotation_control), nodes (default [name]),
-    remappings {from: to}, lifecycle, respawn, respawn_delay [s], optional, if, unless}``.
-    ``if``/``unless`` name a boolean argument; ``optional`` processes are started only where
-    their package is installed (a ROS 2 install), otherwise skipped with a note.
+    remappings {from: to}, lifecycle, respawn, respawn_delay [s], optional, if, unless,
+    realtime_priority}``. ``if``/``unless`` name a boolean argument; ``optional`` processes are
+    started only where their package is installed (a ROS 2 install), otherwise skipped with a
+    note; ``realtime_priority`` N > 0 starts every thread of the process under SCHED_FIFO N where
+    permitted (``chrt -f N`` as the ``prefix`` under ros2 launch; the launcher sets it before
+    exec), else at normal priority with a warning.
 
 The launcher forwards SIGINT (and SIGTERM) to every process for a clean shutdown, escalates to
 SIGTERM and SIGKILL after timeouts, respawns the processes marked so, and exits non-zero when a
@@ -47,7 +50,7 @@ PACKAGE = 'rotation_control'
 COMPOSED_EXECUTABLE = 'rotation_control_nodes'
 SUBSTITUTION = re.compile(r'\$\{([A-Za-z_][A-Za-z0-9_]*)\}')
 PROCESS_KEYS = {'name', 'executable', 'package', 'nodes', 'remappings', 'lifecycle', 'respawn',
-                'respawn_delay', 'optional', 'if', 'unless', 'arguments'}
+                'respawn_delay', 'optional', 'if', 'unless', 'arguments', 'realtime_priority'}
 
 
 def graphs_dir():
@@ -82,6 +85,7 @@ class ProcessSpec:
     respawn: bool = False
     respawn_delay: float = 1.0
     optional: bool = False
+    realtime_priority: int = 0   # SCHED_FIFO of every thread of the process (0: normal)
 
     def params_document(self):
         """The ROS 2 parameters-file content for this process's nodes."""
@@ -165,9 +169,18 @@ class Graph:
                 lifecycle=bool(entry.get('lifecycle', False)),
                 respawn=bool(entry.get('respawn', False)),
                 respawn_delay=float(entry.get('respawn_delay', 1.0)),
-                optional=bool(entry.get('optional', False))))
+                optional=bool(entry.get('optional', False)),
+                realtime_priority=_priority(entry, values, self.path)))
         from rotation_control.recording import graph_options
         return specs + graph_options.processes(self, values, specs)   # the recorder, if asked for
+
+
+def _priority(entry, values, path):
+    value = _resolve_value(entry.get('realtime_priority', 0), values)
+    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 99:
+        raise ConfigError(f"{path}: process {entry['name']}: realtime_priority {value!r} is not "
+                          'an integer 0..99 (0: normal scheduling, 1..99: SCHED_FIFO)')
+    return value
 
 
 def _argument_check(target, path):
@@ -250,9 +263,12 @@ def command_line(spec, params_file):
     return argv
 
 
-def _die_with_parent():
-    """Child pre-exec: own session, and SIGTERM when the launcher dies (Linux)."""
+def _die_with_parent(realtime_priority=0):
+    """Child pre-exec: own session, SIGTERM when the launcher dies (Linux), SCHED_FIFO."""
     os.setsid()
+    if realtime_priority:
+        from rotation_control.realtime_priority import set_fifo
+        set_fifo(realtime_priority)   # refused: the launcher sees it and warns
     try:
         import ctypes
         ctypes.CDLL('libc.so.6', use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
@@ -305,14 +321,22 @@ class Launcher:
 
     def _spawn(self, spec, argv):
         env = dict(self.env, ROTATION_CONTROL_NODE_PROCESS='1')   # quiet stop while importing
+        priority = spec.realtime_priority
         proc = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                preexec_fn=_die_with_parent)
+                                preexec_fn=lambda: _die_with_parent(priority))
         with self._lock:
             self.procs[spec.name] = proc
         spec._argv = argv
         threading.Thread(target=self._pump, args=(spec.name, proc), daemon=True).start()
         self.log(f'[launch] started {spec.name} (pid {proc.pid})')
+        if priority:
+            from rotation_control.realtime_priority import fifo_of
+            granted = fifo_of(proc.pid)
+            self.log(f'[launch] {spec.name} at SCHED_FIFO {priority}' if granted == priority else
+                     f'[launch] warning: {spec.name} runs at normal priority, not SCHED_FIFO '
+                     f'{priority} (needs CAP_SYS_NICE or an rtprio limit); it may miss '
+                     'deadlines under load')
 
     def _pump(self, name, proc):
         for raw in proc.stdout:
@@ -415,6 +439,8 @@ def launch_description(graph_name):
     from launch.actions import DeclareLaunchArgument, OpaqueFunction, Shutdown
     from launch_ros.actions import LifecycleNode, Node
 
+    from rotation_control.realtime_priority import fifo_permitted
+
     graph = Graph.load(graph_name)
     params_dir = tempfile.mkdtemp(prefix=f'rotation_control_{graph.name}_')
 
@@ -434,6 +460,8 @@ def launch_description(graph_name):
                           respawn=spec.respawn, respawn_delay=spec.respawn_delay)
             if not spec.respawn:
                 common['on_exit'] = Shutdown(reason=f'{spec.name} exited')
+            if spec.realtime_priority and fifo_permitted(spec.realtime_priority):
+                common['prefix'] = f'chrt -f {spec.realtime_priority}'
             if spec.lifecycle:
                 actions.append(LifecycleNode(name=spec.nodes[0], namespace='', **common))
             elif spec.executable == COMPOSED_EXECUTABLE:

@@ -25,3 +25,24 @@ def set_fifo(priority: int) -> str:
         return (f'cannot run at SCHED_FIFO priority {priority} ({exc}); deadlines may be missed '
                 'under load (needs CAP_SYS_NICE or an rtprio limit)')
     return ''
+
+
+def fifo_permitted(priority: int) -> bool:
+    """Whether this process may run at SCHED_FIFO `priority`: tried on the calling thread, undone."""
+    try:
+        policy, param = os.sched_getscheduler(0), os.sched_getparam(0)
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(int(priority)))
+    except (AttributeError, PermissionError, OSError):
+        return False
+    os.sched_setscheduler(0, policy, param)
+    return True
+
+
+def fifo_of(pid: int) -> int:
+    """The SCHED_FIFO priority of process (main thread) `pid`; 0 when it is not SCHED_FIFO."""
+    try:
+        if os.sched_getscheduler(pid) != os.SCHED_FIFO:
+            return 0
+        return os.sched_getparam(pid).sched_priority
+    except OSError:   # gone already
+        return 0

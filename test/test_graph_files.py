@@ -2,8 +2,10 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Graph files of config/graphs, the launcher's view of them and the .launch.py files."""
 import ast
+import os
 import py_compile
 import sys
+import time
 import types
 from pathlib import Path
 
@@ -13,6 +15,7 @@ import yaml
 from rotation_control.errors import ConfigError
 from rotation_control.launch_graph import Graph, command_line
 from rotation_control.nodes import EXECUTABLES
+from rotation_control.realtime_priority import fifo_permitted
 
 ROOT = Path(__file__).resolve().parents[1]
 GRAPHS = sorted(p.stem for p in (ROOT / 'config' / 'graphs').glob('*.yaml'))
@@ -105,6 +108,63 @@ def test_bad_process_entry_is_a_config_error(tmp_path):
         Graph.load(str(path))
 
 
+@pytest.mark.parametrize('priority', ['high', 100, -1, True])
+def test_a_realtime_priority_outside_0_to_99_is_a_config_error(tmp_path, priority):
+    """A process's realtime_priority must be an integer 0..99; the message says so."""
+    path = tmp_path / 'g.yaml'
+    path.write_text(yaml.safe_dump({'processes': [
+        {'name': 'x', 'executable': 'hardware_interface', 'realtime_priority': priority}]}))
+    with pytest.raises(ConfigError, match=r'realtime_priority .* 0\.\.99'):
+        Graph.load(str(path)).resolve()
+
+
+def test_the_bring_up_runs_its_tick_path_at_the_argument_priority():
+    """servo_bringup: the hardware and control processes at realtime_priority, the rest not."""
+    for overrides, expected in (({}, 50), ({'realtime_priority': '0'}, 0),
+                                ({'realtime_priority': '20', 'composed': 'false'}, 20)):
+        specs = {s.name: s.realtime_priority
+                 for s in Graph.load('servo_bringup').resolve(overrides)}
+        assert specs.pop('behavior_manager') == 0
+        assert set(specs.values()) == {expected}, (overrides, specs)
+
+
+def test_a_realtime_process_runs_every_thread_under_sched_fifo():
+    """The launcher starts a realtime_priority process at SCHED_FIFO: its threads inherit it.
+
+    Where SCHED_FIFO is not permitted the process runs at normal priority and the launcher says
+    so in a warning.
+    """
+    from rotation_control.launch_graph import Launcher, ProcessSpec
+    spec = ProcessSpec(name='rt', executable='hardware_interface', realtime_priority=7)
+    code = ('import os, threading\n'
+            'def show(who):\n'
+            '    print(who, os.sched_getscheduler(0), os.sched_getparam(0).sched_priority)\n'
+            'show("main")\n'
+            't = threading.Thread(target=show, args=("thread",)); t.start(); t.join()\n')
+    lines, log = [], []
+
+    class Sink:
+        def write(self, text):
+            lines.append(text.strip())
+
+        def flush(self):
+            pass
+
+    launcher = Launcher([spec], log=log.append, output=Sink())
+    launcher._spawn(spec, [sys.executable, '-c', code])
+    assert launcher.procs['rt'].wait(timeout=30) == 0
+    launcher.stop()
+    deadline = time.monotonic() + 5
+    while len(lines) < 2 and time.monotonic() < deadline:
+        time.sleep(0.05)
+    if fifo_permitted(7):
+        assert sorted(lines) == [f'[rt] main {os.SCHED_FIFO} 7', f'[rt] thread {os.SCHED_FIFO} 7']
+        assert '[launch] rt at SCHED_FIFO 7' in log
+    else:
+        assert sorted(lines) == [f'[rt] main {os.SCHED_OTHER} 0', f'[rt] thread {os.SCHED_OTHER} 0']
+        assert any('warning: rt runs at normal priority' in line for line in log)
+
+
 class _Recorder:
     """Stand-in for a launch action class: records its constructor arguments."""
 
@@ -159,6 +219,9 @@ def test_launch_description_starts_what_the_launcher_starts(name, overrides, mon
         assert (type(node).__name__ == 'LifecycleNode') == spec.lifecycle
         assert node.kwargs['respawn'] == spec.respawn
         assert ('on_exit' in node.kwargs) != spec.respawn
+        priority = spec.realtime_priority
+        assert node.kwargs.get('prefix') == (
+            f'chrt -f {priority}' if priority and fifo_permitted(priority) else None)
 
 
 def test_cli_dry_run_prints_every_process(capsys):

@@ -14,7 +14,7 @@ arguments:
   robot: {default: humanoid, kind: robot_config, description: 'robot: a name (humanoid = RC-1, hc1 = HC-1) or the path of a robot config YAML'}
   control_rate: {default: 200.0, above: 0, max: 10000, description: 'control rate [Hz]'}
   orientation_source: {default: flat_foot, choices: [flat_foot, imu], description: 'base orientation: flat_foot (no IMU) | imu'}
-  realtime_priority: {default: 50, min: 0, max: 99, description: 'bus loop SCHED_FIFO priority (0: off)'}
+  realtime_priority: {default: 50, min: 0, max: 99, description: 'SCHED_FIFO priority of the hardware interface and the control process (0: off)'}
   stats_path: {default: '', kind: path, description: 'hardware tick statistics (JSON) written at exit'}
   arm_ticks: {default: 60, min: 1, description: 'ticks in a row with a command in time (from their reading or the one before) before torques are written'}
   stale_ticks: {default: 3, min: 1, description: 'ticks a command stays valid before the safe command'}
@@ -54,12 +54,17 @@ nodes:
     behavior: ${behavior}
 
 processes:
-  - {name: hardware_interface, executable: hardware_interface, lifecycle: true}
-  - {name: state_estimator, executable: state_estimator, unless: composed}
-  - {name: contact_supervisor, executable: contact_supervisor, unless: composed}
+  # the tick's path at SCHED_FIFO, every thread: a thread preempted while it holds the GIL stalls
+  # the process's others, and a controller behind a CPU hog leaves the bus on safe commands
+  - {name: hardware_interface, executable: hardware_interface, lifecycle: true,
+     realtime_priority: '${realtime_priority}'}
+  - {name: state_estimator, executable: state_estimator, unless: composed,
+     realtime_priority: '${realtime_priority}'}
+  - {name: contact_supervisor, executable: contact_supervisor, unless: composed,
+     realtime_priority: '${realtime_priority}'}
   - {name: wbc_controller, executable: wbc_controller, unless: composed,
-     respawn: true, respawn_delay: 1.0}
+     respawn: true, respawn_delay: 1.0, realtime_priority: '${realtime_priority}'}
   - {name: control, executable: rotation_control_nodes, if: composed,   # one process: a tick
      nodes: [state_estimator, contact_supervisor, wbc_controller],       # within one period
-     respawn: true, respawn_delay: 1.0}
+     respawn: true, respawn_delay: 1.0, realtime_priority: '${realtime_priority}'}
   - {name: behavior_manager, executable: behavior_manager}
