@@ -173,6 +173,8 @@ def run(args):
 
 
 def _serve(args, faults, bus, link):
+    from rotation_control.heap_freeze import HeapFreeze
+    frozen = HeapFreeze()   # a full collection would hold a reply back for tens of ms
     start = time.monotonic()
     injected = not faults
     fault_file = FaultFile(args.fault_file, set(bus.servos)) if args.fault_file else None
@@ -184,6 +186,7 @@ def _serve(args, faults, bus, link):
             print(f'servo-emulator: injected {", ".join(args.fault)}', flush=True)
         if fault_file is not None:
             fault_file.poll(bus, link)
+        frozen.poll()
         time.sleep(0.05)
 
 

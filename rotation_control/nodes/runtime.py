@@ -61,8 +61,11 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
                     if subscriptions_first else None)
             next_service = 0.0
             watch = StallWatch.from_environment()
+            from rotation_control.heap_freeze import HeapFreeze
+            frozen = HeapFreeze()   # full collections would stall the ticks for tens of ms
             while code == 0 and rclpy.ok() and not STOP.is_set():
                 watch.beat()
+                frozen.poll()
                 if loop is None:
                     executor.spin_once(timeout_sec=0.1)  # back in Python often for signals
                     continue

@@ -30,6 +30,8 @@ def _serve(conn, options):
         for servo in bus.servos.values():
             if options.get('return_delay') is not None:
                 servo.set('return_delay_time', options['return_delay'])
+        from rotation_control.heap_freeze import HeapFreeze
+        HeapFreeze(settle=(), collect=True)   # no full collection holding a reply back
         link = PtyLink(bus, options['link'], pace=options.get('pace', False)).start()
     except Exception as exc:          # report any set-up failure to the parent, then exit
         conn.send(('error', f'{type(exc).__name__}: {exc}'))
