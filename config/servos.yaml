@@ -34,7 +34,8 @@ driver:
   fault_ticks: 5             # failed ticks (or refused commands) in a row before the safe state
   safe_state: torque_off     # torque_off, or hold: current-based position at the last positions
   hardware_error_period: 10  # ticks between reads of Hardware Error Status(70)
-  timeout: 0.004             # s, reply timeout of one transfer (plus the bytes' wire time)
+  timeout: 0.04              # s, reply timeout of one transfer (plus the bytes' wire time); see
+                             # docs/design/servo_bus.md, "Reply timeout"
   latency_timer_max: 1.0     # ms, warn if the USB adapter's latency timer is above this
   reconnect_period: 50       # ticks between attempts to reopen a lost port or reboot a servo
   warn_window: 10.0          # s: WARN this long after a failed tick or a refused command, ...

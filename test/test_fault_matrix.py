@@ -80,7 +80,7 @@ def graph(tmp_path_factory):
         launcher = procs.start('launch', [
             sys.executable, '-m', 'rotation_control.cli', 'launch', 'servo_bringup',
             f'port:={link}', 'baud:=4000000', f'servo_config:={servos}', 'behavior:=stand',
-            'operating_mode:=current', f'control_rate:={RATE}', 'realtime_priority:=0',
+            'operating_mode:=current', f'control_rate:={RATE}',
             'composed:=true', 'arm_ticks:=5', 'stale_ticks:=30', f'stats_path:={hw_stats}'])
 
         def standing():

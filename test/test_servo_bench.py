@@ -92,3 +92,37 @@ def test_servo_emulator_command_runs(tmp_path, capsys):
     assert main(['servo-emulator', '--link', str(link), '--config', 'nope.yaml',
                  '--duration', '0.1']) == 2
     assert "config file 'nope.yaml' not found" in capsys.readouterr().err
+
+
+def test_bench_bus_latency_times_every_read_of_the_tick_pattern(capsys):
+    """`bench bus_latency`: every read of a few seconds timed, none lost at its 1 s timeout.
+
+    With the servos' Return Delay Time 0 a 21-servo reply takes well under the factory
+    10.5 ms (21 x 500 us) even at its median on a loaded machine.
+    """
+    import json
+    assert main(['bench', 'bus_latency', '--seconds', '2', '--hog', '0', '--rate', '40',
+                 '--json']) == 0
+    figures = json.loads(capsys.readouterr().out)
+    assert figures['reads'] >= 40 and figures['failed_reads_at_timeout'] == 0
+    latency = figures['latency_ms']
+    assert 0 < latency['median'] <= latency['p99'] <= latency['max'] < 1000
+    assert latency['median'] < 21 * 0.5
+    assert figures['suggested_timeout_ms'] >= 2 * latency['max']
+
+
+def test_bench_bus_soak_stands_the_humanoid_on_the_emulated_bus(capsys):
+    """`bench bus_soak` for a few seconds: the graph stands the robot, every process exits 0.
+
+    The driver's counters are read back (the 10-minute figures are in docs/measurements).
+    """
+    import json
+    assert main(['bench', 'bus_soak', '--seconds', '4', '--hog', '1', '--rate', '40',
+                 '--timeout', '0.05', '--json']) == 0
+    figures = json.loads(capsys.readouterr().out)
+    assert set(figures['exit_codes'].values()) == {0}
+    assert figures['driver']['ticks'] >= 4 * 40 * 0.8 and figures['driver']['failed_ticks'] == 0
+    assert figures['bus_errors_without_fault'] == sum(
+        figures['driver'][k] for k in ('crc_error', 'missing_reply', 'tx_error', 'port_lost'))
+    assert figures['stand']['simulated_s'] >= 3 and figures['stand']['base_tilt_max_deg'] < 10
+    assert figures['loop']['ticks_controller'] > 0

@@ -157,7 +157,7 @@ def bringup(request, tmp_path_factory):
             f'port:={link}', 'baud:=4000000', f'servo_config:={servos}', 'behavior:=stand',
             f'operating_mode:={mode}',   # the graph's argument: every servo in `mode`
             f'control_rate:={RATE}',
-            'realtime_priority:=0', 'composed:=true', f'arm_ticks:={ARM_TICKS}',
+            'composed:=true', f'arm_ticks:={ARM_TICKS}',
             f'stale_ticks:={STALE_TICKS}',
             f'stats_path:={hw_stats}'])
 

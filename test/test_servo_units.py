@@ -103,7 +103,7 @@ def test_bus_config_overrides_port_and_baud():
     """A launch parameter can point the config at another port and baud rate."""
     config = load_bus_config(port='/tmp/ttyDXL', baudrate=2_000_000)
     assert (config.port, config.baudrate) == ('/tmp/ttyDXL', 2_000_000)
-    assert config.driver.timeout == pytest.approx(0.004)
+    assert config.driver.timeout == pytest.approx(0.04)
 
 
 @pytest.mark.parametrize('model', [XM430, XM540], ids=lambda m: m.name)

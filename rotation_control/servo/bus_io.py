@@ -45,7 +45,7 @@ class ServoStatusError(ServoError):
 class Port(sdk.PortHandler):
     """PortHandler with a configurable reply timeout [ms] and any baud rate pyserial accepts."""
 
-    def __init__(self, port_name, timeout_ms=4.0):
+    def __init__(self, port_name, timeout_ms):
         super().__init__(port_name)
         self.timeout_ms = float(timeout_ms)
 
@@ -81,7 +81,7 @@ def _check(result, what):
 class BusIO:
     """One open port: ping, read, write, reboot and (fast) sync read/write of control items."""
 
-    def __init__(self, path, baudrate, timeout_ms=4.0):
+    def __init__(self, path, baudrate, timeout_ms):
         self.path, self.baudrate = path, baudrate
         self.packets = sdk.PacketHandler(2.0)
         self.port = Port(path, timeout_ms)

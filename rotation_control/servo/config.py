@@ -57,7 +57,7 @@ class DriverSettings:
     fault_ticks: int = 5
     safe_state: str = 'torque_off'
     hardware_error_period: int = 10
-    timeout: float = 0.004
+    timeout: float = 0.04   # s: docs/design/servo_bus.md says how it was chosen
     latency_timer_max: float = 1.0
     reconnect_period: int = 50
     warn_window: float = 10.0

@@ -13,7 +13,7 @@ from support.graph import log_text, wait_for
 # on a VM with 30 % steal time, current-based position mode missed 36 % of the loop's deadlines
 # and mostly wrote commands one tick old; at 40 Hz 0.5 % (RC-1 on a real bus runs the default 60)
 RATE = 40.0
-REPLY_TIMEOUT = 0.05   # s, the driver's reply timeout against the emulator
+EMULATOR_PRIORITY = 60   # the graph's realtime_priority (50) + 10, as bench bus_soak runs it
 
 
 def read_lines(path):
@@ -31,16 +31,11 @@ def read_lines(path):
 
 
 def servo_config(tmp):
-    """A copy of config/servos.yaml with a reply timeout for an emulator on loaded cores.
-
-    The emulator shares 2 loaded cores with the graph (the servos' 4 ms is for a USB adapter; the
-    physics tests of the driver use 50 ms).
-    """
+    """A copy of config/servos.yaml in `tmp`, as shipped (its reply timeout included)."""
     import yaml
 
     from rotation_control.config_files import load_yaml
     config, _ = load_yaml('servos.yaml')
-    config['driver']['timeout'] = REPLY_TIMEOUT
     path = tmp / 'servos.yaml'
     path.write_text(yaml.safe_dump(config))
     return path
@@ -49,12 +44,15 @@ def servo_config(tmp):
 def start_emulator(procs, link, sim_stats, servos, timeout, *extra):
     """Start the servo emulator with MuJoCo physics on pty `link` at RATE; wait until it serves.
 
-    Standing pose, statistics to `sim_stats`, bus config `servos`, `extra` arguments.
+    Standing pose, statistics to `sim_stats`, bus config `servos`, `extra` arguments; at
+    SCHED_FIFO EMULATOR_PRIORITY where permitted, above the graph's tick path (as the servos' own
+    microcontrollers, which no load on the host slows).
     """
     emulator = procs.start('emulator', [
         sys.executable, '-m', 'rotation_control.cli', 'servo-emulator', '--link', str(link),
         '--physics', 'mujoco', '--control-dt', repr(1.0 / RATE), '--pose', 'stand',
-        '--stats', str(sim_stats), '--config', str(servos), *extra])
+        '--stats', str(sim_stats), '--config', str(servos),
+        '--realtime-priority', str(EMULATOR_PRIORITY), *extra])
     wait_for(lambda: 'Ctrl-C to stop' in log_text(emulator), timeout,
              what='the emulator to serve its pty')
     return emulator
