@@ -134,7 +134,8 @@ def test_a_realtime_process_runs_every_thread_under_sched_fifo():
     Where SCHED_FIFO is not permitted the process runs at normal priority and the launcher says
     so in a warning.
     """
-    from rotation_control.launch_graph import Launcher, ProcessSpec
+    from rotation_control.graph_launcher import Launcher
+    from rotation_control.launch_graph import ProcessSpec
     spec = ProcessSpec(name='rt', executable='hardware_interface', realtime_priority=7)
     code = ('import os, threading\n'
             'def show(who):\n'

@@ -118,7 +118,8 @@ class _StageProbe:
 
 
 def _run_graph(assignments, duration, startup_timeout, domain, only=None, probe=False):
-    from rotation_control.launch_graph import Graph, Launcher
+    from rotation_control.graph_launcher import Launcher
+    from rotation_control.launch_graph import Graph
     stats = Path(tempfile.mkdtemp(prefix='rotation_control_bench_')) / 'stats.json'
     env = dict(os.environ, ROS_DOMAIN_ID=str(domain), ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
                MUJOCO_GL=os.environ.get('MUJOCO_GL', 'egl'))

@@ -35,7 +35,8 @@ def parse_assignments(items):
 
 def main(args):
     """Run the graph until interrupted; return the launcher's exit code."""
-    from rotation_control.launch_graph import Graph, Launcher, command_line
+    from rotation_control.graph_launcher import Launcher
+    from rotation_control.launch_graph import Graph, command_line
     graph = Graph.load(args.graph)
     if args.show_args:
         for name, arg in graph.arguments.items():
