@@ -53,7 +53,8 @@ def _vector(entry: Mapping[str, Any], key: str, where: str, size: int = 3) -> np
 STATE_WEIGHTS = ('boundary', 'estimate', 'path')   # Wy keys a planner config must give
 
 
-def _with_defaults(given, defaults, required, where):
+def _with_defaults(given: Mapping[str, Any], defaults: Mapping[str, Any],
+                   required: tuple[str, ...], where: str) -> dict[str, Any]:
     """`given` over the code's `defaults`; ConfigError on a missing `required` or unknown key."""
     for key in required:
         require(given, key, where)
