@@ -4,6 +4,7 @@
 import dataclasses
 import json
 import os
+import re
 
 import numpy as np
 import pytest
@@ -467,3 +468,14 @@ def test_bring_up_reboots_a_servo_in_hardware_error(emu):
     emu.call('bus', 'hardware_error', 9, 'encoder', persistent=True)
     with pytest.raises(ServoError, match='servo 9 .* even after a reboot'):
         ServoDriver(bus_config(emu.path)).configure()
+
+
+def test_a_retried_transfer_says_how_long_it_waited_and_what_came_later(emu, driver):
+    """A dropped reply: its retry is recorded with the wait and the bytes that came after it."""
+    emu.call('bus', 'drop_replies', 1)
+    result = driver.tick(Command(np.zeros(N)))
+    assert result.written and result.reading is not None
+    (text,) = driver.status()['transfer_errors']
+    waited = float(re.search(r'after ([0-9.]+) ms', text).group(1))
+    assert waited >= 1e3 * driver.settings.timeout
+    assert 'missing reply' in text and text.endswith('0 bytes came later')   # dropped, not late

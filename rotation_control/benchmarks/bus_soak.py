@@ -75,7 +75,8 @@ def run(args):
     """Soak; return the driver's bus errors, the loop's figures and the stand's."""
     from rotation_control.benchmarks.graph import LineSink
     from rotation_control.config_files import load_yaml
-    from rotation_control.launch_graph import Graph, Launcher
+    from rotation_control.graph_launcher import Launcher
+    from rotation_control.launch_graph import Graph
     from rotation_control.validation import number
     seconds = number(args.seconds, '--seconds', above=0.0, unit='s')
     hogs = number(args.hog, '--hog', integer=True, minimum=0, maximum=64)
@@ -161,6 +162,7 @@ def _figures(hardware, sim, codes, seconds, hogs, rate, config, args, load_befor
         'realtime_priority': fifo,
         'load_average_1min': {'at_start': load_before, 'at_end': load_end},
         'bus_errors_without_fault': sum(int(counters.get(k, 0)) for k in BUS_ERRORS),
+        'retried_transfers': hardware.get('driver_transfer_errors', []),
         'driver': {k: int(counters.get(k, 0))
                    for k in (*BUS_ERRORS, 'retries', 'failed_ticks', 'safe_state_entries',
                              'ticks')},

@@ -70,7 +70,9 @@ class HardwareReporting:
         figures = self.figures()
         driver = figures.pop('driver', None)
         if driver is not None:      # the bus errors, retries and safe states counted since start
-            figures['driver_counters'] = json.loads(driver).get('counters', {})
+            status = json.loads(driver)
+            figures['driver_counters'] = status.get('counters', {})
+            figures['driver_transfer_errors'] = status.get('transfer_errors', [])
         if self.latency:
             figures['pipeline_latency_ms'] = [round(x * 1e3, 4) for x in self.latency]
         if self.step_walls:

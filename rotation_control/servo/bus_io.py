@@ -108,8 +108,15 @@ class BusIO:
             pass
 
     def clear(self):
-        """Drop whatever is left in the receive buffer (late replies after a failure)."""
-        self._guard(self.port.clearPort, 'clear port')
+        """Drop whatever is left in the receive buffer (late replies after a failure).
+
+        Returns how many bytes were dropped.
+        """
+        def drop():
+            waiting = self.port.ser.in_waiting if self.port.ser is not None else 0
+            self.port.clearPort()
+            return waiting
+        return self._guard(drop, 'clear port')
 
     def ping(self, servo_id):
         """Return (model number, firmware version) of `servo_id`."""
@@ -161,7 +168,10 @@ class BusIO:
             group.addParam(servo_id)
         result = self._guard(group.fastSyncRead if fast else group.txRxPacket,
                              f'{"fast " if fast else ""}sync read at {address}')
-        _check(result, f'{"fast " if fast else ""}sync read of {length} bytes at {address}')
+        waited = (f' after {self.port.getTimeSinceStart():.1f} ms'
+                  if result != sdk.COMM_SUCCESS else '')
+        _check(result, f'{"fast " if fast else ""}sync read of {length} bytes at {address}'
+                       f'{waited}')
         return {servo_id: bytes(group.data_dict[servo_id]) for servo_id in ids}
 
     def sync_write(self, address, length, data):

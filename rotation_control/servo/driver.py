@@ -108,6 +108,7 @@ class ServoDriver(BringUp, DriverStatus):
         self._was_active = False
         self._gains_written = None    # (kp, kd) last written to the Position P/D Gains
         self._recent = collections.deque()   # (clock time, 'failed_tick' | 'rejected' | 'retry')
+        self.transfer_errors = collections.deque(maxlen=20)   # the last retried ones, as text
         self._pending_ticks = None    # {id: present ticks} of a read() not yet followed by write()
 
     # ----- lifecycle -------------------------------------------------------------------------
@@ -232,9 +233,10 @@ class ServoDriver(BringUp, DriverStatus):
                     raise
                 self.counters['retries'] += 1
                 self._event('retry')
-                time.sleep(self.settings.timeout / 4)      # let late replies arrive, then drop them
+                time.sleep(self.settings.timeout / 4)   # let late replies arrive, then drop them
                 try:
-                    self.bus.clear()
+                    late = self.bus.clear()
+                    self.transfer_errors.append(f'{exc}; {late} bytes came later')
                 except TransferError:
                     self._drop_port()
                     raise

@@ -30,7 +30,9 @@ class DriverStatus:
         """Plain-data status for /diagnostics.
 
         State, `level` ('ok', 'warn', 'error'; see :meth:`_level`), counters since start, the
-        last `warn_window`'s faults, hardware errors by servo, the last error, warnings.
+        last `warn_window`'s faults, hardware errors by servo, the last error, the last 20
+        retried transfers' errors (with how long the reply was waited for and how many of its
+        bytes came after that), warnings.
         """
         return {
             'state': self.state.value,
@@ -45,6 +47,7 @@ class DriverStatus:
             'failed_ticks_in_row': self._failed_ticks,
             'recent_faults': self.recent_faults(),
             'last_error': self.last_error,
+            'transfer_errors': list(self.transfer_errors),
             'warnings': list(self.warnings),
         }
 
