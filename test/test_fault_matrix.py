@@ -112,20 +112,28 @@ def _diag_after(graph, since):
 
 
 def test_no_fault_no_error(graph):
-    """Before any injected fault: no CRC error, no failed tick, no safe state; /diagnostics OK.
+    """Before any injected fault: no CRC error, no missing reply, no failed tick; /diagnostics OK.
 
-    A transfer retried now and then is tolerated (the driver counts it without a warning, see
-    DriverSettings.warn_retries): on a shared CI machine a reply can come after the timeout.
-    The soak of docs/measurements/bus_latency.md checks missing replies over 10 minutes.
+    As shipped the graph's tick path and the emulator run at SCHED_FIFO with the heap frozen, and
+    the reply timeout covers twice the latency measured so (docs/design/servo_bus.md): then not
+    one transfer may need a retry. Where SCHED_FIFO is refused (no CAP_SYS_NICE or rtprio limit)
+    a reply can come after the timeout on a loaded machine: a retried transfer now and then is
+    tolerated there (counted, not a warning: DriverSettings.warn_retries). The 10-minute figures
+    under CPU hogs are in docs/measurements/bus_soak.md.
     """
     from diagnostic_msgs.msg import DiagnosticStatus
+
+    from rotation_control.realtime_priority import fifo_permitted
     wait_for(lambda: graph['probe'].get('diag'), 10, what='/diagnostics')
     level, message, driver = _status(graph['probe'].latest('diag'))
     counters = driver['counters']
     print(f'before faults: {level!r} {message}; counters {counters}')
     assert not {k: v for k, v in counters.items()
                 if k in ('crc_error', 'failed_ticks', 'safe_state_entries')}, counters
-    assert counters.get('retries', 0) <= 3, counters
+    if fifo_permitted(60):
+        assert not counters.get('missing_reply') and not counters.get('retries'), counters
+    else:
+        assert counters.get('retries', 0) <= 3, counters
     assert level == DiagnosticStatus.OK, message
 
 
