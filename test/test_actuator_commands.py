@@ -60,7 +60,7 @@ import sys, numpy as np
 from rotation_control.model import RobotModel
 from rotation_control.behaviors import make_behavior
 from rotation_control.sim import make_backend
-from rotation_control.runner import Runner
+from rotation_control.behavior_runner import Runner
 import rotation_control.cli.bench, rotation_control.cli.plan  # a different heap than the test's
 robot = RobotModel.load()
 log = Runner(robot, make_backend('mujoco', robot), make_behavior('forward_roll', robot)).run(3.0)

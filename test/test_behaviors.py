@@ -6,7 +6,7 @@ import pytest
 
 from rotation_control.behaviors import make_behavior
 from rotation_control.experiments.push_recovery import push_trial
-from rotation_control.runner import Runner
+from rotation_control.behavior_runner import Runner
 from rotation_control.sim import make_backend
 
 

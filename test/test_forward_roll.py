@@ -18,7 +18,7 @@ import pytest
 from rotation_control.behaviors import make_behavior
 from rotation_control.control.qp_solver import make_solver
 from rotation_control.roll_metrics import roll_checks, roll_report
-from rotation_control.runner import Runner
+from rotation_control.behavior_runner import Runner
 from rotation_control.sim import make_backend
 
 DURATION = 10.0          # s simulated, as `rotation-control run forward_roll --duration 10`

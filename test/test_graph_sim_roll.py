@@ -171,7 +171,7 @@ def assert_odom_matches_the_runner(odom):
     """
     from rotation_control.behaviors import make_behavior
     from rotation_control.model import RobotModel
-    from rotation_control.runner import Runner
+    from rotation_control.behavior_runner import Runner
     from rotation_control.sim import make_backend
     tick = max(odom) // TICK_NS - 2
     robot = RobotModel.load()

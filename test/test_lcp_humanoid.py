@@ -7,7 +7,7 @@ from scipy.spatial.transform import Rotation
 
 from rotation_control.behaviors import make_behavior
 from rotation_control.indices import centroidal_state
-from rotation_control.runner import Runner
+from rotation_control.behavior_runner import Runner
 from rotation_control.sim import terrain as terrains
 from rotation_control.sim.lcp.lcp_backend import LcpBackend
 from rotation_control.sim.mujoco_backend import MujocoBackend

@@ -8,7 +8,7 @@ import pytest
 
 from rotation_control.behaviors import make_behavior
 from rotation_control.errors import SimulationError
-from rotation_control.runner import Runner
+from rotation_control.behavior_runner import Runner
 from rotation_control.sim import make_backend
 from rotation_control.sim.mujoco_backend import MujocoBackend
 

@@ -271,7 +271,7 @@ def test_parameters_take_integers_for_floats_and_refuse_other_types():
     from rclpy.context import Context
     from rclpy.parameter import Parameter
 
-    from rotation_control.nodes.runtime import Parameters
+    from rotation_control.nodes.node_spin import Parameters
     context = Context()
     rclpy.init(context=context, domain_id=next_domain())
     try:

@@ -228,7 +228,7 @@ def test_a_shared_step_gives_the_one_process_torques_and_reuses_only_its_own_tic
     from rotation_control.behaviors import make_behavior
     from rotation_control.indices import centroidal_state
     from rotation_control.nodes.behavior_steps import BehaviorStep
-    from rotation_control.runner import Runner
+    from rotation_control.behavior_runner import Runner
     from rotation_control.sim import make_backend
     reference = make_behavior('forward_roll', robot)
     runner = Runner(robot, make_backend('mujoco', robot), reference)

@@ -112,7 +112,7 @@ def test_exception_in_the_loop_leaves_a_valid_log(where, tmp_path):
     """
     from rotation_control.behaviors import make_behavior
     from rotation_control.model import RobotModel
-    from rotation_control.runner import Runner
+    from rotation_control.behavior_runner import Runner
     from rotation_control.sim import make_backend
     robot = RobotModel.load()
     behavior = make_behavior('hold', robot)
@@ -136,7 +136,7 @@ def test_run_stopped_before_its_first_tick_still_has_a_log(tmp_path):
     """A reset that fails (before tick 1): a valid log with 0 ticks and the error."""
     from rotation_control.behaviors import make_behavior
     from rotation_control.model import RobotModel
-    from rotation_control.runner import Runner
+    from rotation_control.behavior_runner import Runner
     from rotation_control.sim import make_backend
     robot = RobotModel.load()
     backend = _Failing(make_backend('mujoco', robot), 'reset', 1,

@@ -39,7 +39,7 @@ ARM_TICKS = 60         # commands in time in a row before the first torque is wr
 # stall, but each one 3-tick gap (one tick each served by a command 1, 2 and 3 ticks old), which
 # the graph's 3 ticks would turn into a fallback tick. The stale-command ages are printed
 # (command_age_k: ticks served by a command k ticks old); ROTATION_CONTROL_STALL_REPORT=0.12 makes
-# every process print where its spin loop is when a pass takes longer (runtime.StallWatch).
+# every process print where its spin loop is when a pass takes longer (node_spin.StallWatch).
 STALE_TICKS = 30
 
 

@@ -14,7 +14,7 @@ import pytest
 
 from rotation_control.behaviors import make_behavior
 from rotation_control.model import RobotModel
-from rotation_control.runner import Runner
+from rotation_control.behavior_runner import Runner
 from rotation_control.sim import make_backend
 from support.standing import stand_and_check
 

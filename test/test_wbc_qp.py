@@ -14,7 +14,7 @@ from rotation_control.control.targets import Targets
 from rotation_control.control.wbc_controller import WholeBodyController
 from rotation_control.errors import ConfigError
 from rotation_control.indices import centroidal_state
-from rotation_control.runner import Runner
+from rotation_control.behavior_runner import Runner
 from rotation_control.sim import make_backend
 
 TOLERANCE = {'dynamics': 1e-6, 'inequalities': 1e-6, 'bounds': 1e-6}  # N, N m; N; bounds' units

@@ -18,7 +18,7 @@ hardware node itself and written to its statistics file at exit:
   the whole graph and the loop thread at SCHED_FIFO.
 
 ``ROTATION_CONTROL_EXECUTOR`` and ``ROTATION_CONTROL_INTRA_PROCESS`` (see
-:mod:`rotation_control.nodes.runtime`) reach the nodes, to compare executors; the figures name
+:mod:`rotation_control.nodes.node_spin`) reach the nodes, to compare executors; the figures name
 the ones used.
 
 Targets: lockstep >= 5x real time at 60 Hz; fewer than 0.5 % missed deadlines at 200 Hz.
@@ -222,7 +222,7 @@ def run(args):
     lockstep = _lockstep_figures(separate)
     lockstep_composed = _lockstep_figures(composed)
     best = max(lockstep['real_time_factor'], lockstep_composed['real_time_factor'])
-    from rotation_control.nodes.runtime import executor_kind, intra_process
+    from rotation_control.nodes.node_spin import executor_kind, intra_process
     return {
         'behavior': args.behavior,
         'cpu_count': os.cpu_count(),

@@ -48,7 +48,7 @@ def run(args):
                                                     QpSolversSolver, make_solver)
     from rotation_control.indices import centroidal_state
     from rotation_control.model import RobotModel
-    from rotation_control.runner import Runner
+    from rotation_control.behavior_runner import Runner
     from rotation_control.sim import make_backend
 
     robot = RobotModel.load(args.robot)

@@ -32,7 +32,7 @@ def report(log, robot_config=None, roll=False):
     """The figures of run log `log` (dict): summary, ``feasibility`` and, for a roll, ``roll``."""
     from rotation_control.feasibility import report_from_log
     from rotation_control.model import RobotModel
-    from rotation_control.runner import summary
+    from rotation_control.behavior_runner import summary
 
     meta = log['meta'] if isinstance(log['meta'], dict) else json.loads(str(log['meta']))
     robot = RobotModel.load(robot_config or meta.get('robot') or 'humanoid.yaml')

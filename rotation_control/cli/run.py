@@ -43,7 +43,7 @@ def execute(args, video=None, log=None, plot=None):
     """Build robot, backend and behavior from `args`, run, and write the requested outputs."""
     from rotation_control.behaviors import make_behavior
     from rotation_control.model import RobotModel
-    from rotation_control.runner import Runner, summary
+    from rotation_control.behavior_runner import Runner, summary
     from rotation_control.sim import make_backend
     from rotation_control.validation import check_run_arguments
 

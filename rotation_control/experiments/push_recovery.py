@@ -12,7 +12,7 @@ import numpy as np
 import pinocchio as pin
 
 from rotation_control.behaviors import make_behavior
-from rotation_control.runner import Runner
+from rotation_control.behavior_runner import Runner
 from rotation_control.sim import make_backend
 
 DIRECTIONS_DEG = (0, 45, 90, 135, 180, 225, 270, 315)  # 0 = forward (+x), 90 = left (+y)

@@ -22,7 +22,7 @@ EXECUTABLES = {
 def _stop_quietly_while_starting():
     """In a process the launcher starts (``ROTATION_CONTROL_NODE_PROCESS=1``).
 
-    Until :func:`rotation_control.nodes.runtime.run_node` installs its handlers, SIGINT, SIGTERM
+    Until :func:`rotation_control.nodes.node_spin.run_node` installs its handlers, SIGINT, SIGTERM
     and SIGHUP end the process with exit code 0 and no traceback. A graph shut down while a peer is
     still importing (a node failed its configuration) so stops without KeyboardInterrupt tracebacks
     from half-done imports.

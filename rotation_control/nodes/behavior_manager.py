@@ -18,7 +18,7 @@ from std_msgs.msg import String
 
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
-from rotation_control.nodes.runtime import Parameters
+from rotation_control.nodes.node_spin import Parameters
 
 PARAMETERS = {
     'robot': ('humanoid', 'robot: a name (humanoid, hc1) or the path of a robot config YAML'),
@@ -53,7 +53,7 @@ class BehaviorManager(Node):
 
 def main(args=None):
     """Entry point of the ``behavior_manager`` executable."""
-    from rotation_control.nodes.runtime import run_node
+    from rotation_control.nodes.node_spin import run_node
     sys.exit(run_node(BehaviorManager, args, subscriptions_first=True))
 
 

@@ -164,7 +164,7 @@ def shared_step(key, make):
 
     The supervisor and controller nodes of one behavior (same robot, behavior and rate) in one
     process get the same step, so the controller's second pass reuses the supervisor's first.
-    Nodes in one process are spun by one thread (:func:`rotation_control.nodes.runtime.run_node`).
+    Nodes in one process are spun by one thread (:func:`rotation_control.nodes.node_spin.run_node`).
     """
     if key not in _SHARED:
         _SHARED[key] = make()

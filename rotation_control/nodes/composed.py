@@ -3,11 +3,11 @@
 """`rotation_control_nodes NODE...`: several of the graph's nodes in one process.
 
 Composition as in ros2/examples' ``composed.py``: the nodes are the same classes, spun together
-(:func:`rotation_control.nodes.runtime.run_node`), so a tick crosses no process boundary: in
+(:func:`rotation_control.nodes.node_spin.run_node`), so a tick crosses no process boundary: in
 sim_roll with ``composed:=true`` the hardware (simulator), estimator, supervisor, controller
 and behavior manager share one process, and a lockstep tick is a chain of callbacks in one
 thread. A message on a per-tick topic that only these nodes subscribe to is handed over
-in-process (:class:`rotation_control.nodes.runtime.IntraProcess`); with a subscriber
+in-process (:class:`rotation_control.nodes.node_spin.IntraProcess`); with a subscriber
 elsewhere it goes through DDS as between processes. ``hardware_interface`` is configured and
 activated on start (its ``autostart``). Parameters come from the usual ``--ros-args`` (a params
 file with one section per node name).
@@ -39,7 +39,7 @@ def node_classes(names):
 
 def main(args=None):
     """Entry point of ``rotation_control_nodes``: node names before ``--ros-args``."""
-    from rotation_control.nodes.runtime import run_node
+    from rotation_control.nodes.node_spin import run_node
     argv = list(sys.argv if args is None else args)
     cut = argv.index('--ros-args') if '--ros-args' in argv else len(argv)
     names = argv[1:cut]

@@ -20,7 +20,7 @@ from std_msgs.msg import String
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
 from rotation_control.nodes.behavior_steps import TOUCH_HEIGHT
-from rotation_control.nodes.runtime import Parameters
+from rotation_control.nodes.node_spin import Parameters
 from rotation_control.nodes.tick_inputs import subscribe_tick
 from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
 
@@ -87,7 +87,7 @@ def load_behavior(node):
 
 def main(args=None):
     """Entry point of the ``contact_supervisor`` executable."""
-    from rotation_control.nodes.runtime import run_node
+    from rotation_control.nodes.node_spin import run_node
     sys.exit(run_node(ContactSupervisorNode, args, subscriptions_first=True))
 
 

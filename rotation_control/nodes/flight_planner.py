@@ -40,7 +40,7 @@ from std_msgs.msg import String
 from rotation_control.errors import RotationControlError
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
-from rotation_control.nodes.runtime import Parameters, diagnostic_array
+from rotation_control.nodes.node_spin import Parameters, diagnostic_array
 from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
 
 PARAMETERS = {  # name: (default, description with units); read at each (re-)plan
@@ -259,7 +259,7 @@ def _assess(figures):
 
 def main(args=None):
     """Entry point of the ``flight_planner`` executable."""
-    from rotation_control.nodes.runtime import run_node
+    from rotation_control.nodes.node_spin import run_node
     sys.exit(run_node(FlightPlanner, args))
 
 

@@ -46,7 +46,7 @@ from rotation_control.nodes.command_checks import (CommandRejected, check_tick, 
 from rotation_control.nodes.free_running_loop import FreeRunningLoop
 from rotation_control.nodes.hardware_parameters import PARAMETERS, check_parameter
 from rotation_control.nodes.hardware_reporting import HardwareReporting
-from rotation_control.nodes.runtime import Parameters
+from rotation_control.nodes.node_spin import Parameters
 
 
 class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
@@ -372,7 +372,7 @@ def _autostart(node):
 def main(args=None):
     """Entry point of the ``hardware_interface`` executable."""
     import sys
-    from rotation_control.nodes.runtime import run_node
+    from rotation_control.nodes.node_spin import run_node
     sys.exit(run_node(HardwareInterface, args, after_create=_autostart, subscriptions_first=True))
 
 

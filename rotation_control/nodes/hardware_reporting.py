@@ -13,7 +13,7 @@ import time
 import numpy as np
 
 from rotation_control.nodes import conversions as cv
-from rotation_control.nodes.runtime import diagnostic_array
+from rotation_control.nodes.node_spin import diagnostic_array
 
 
 class HardwareReporting:
@@ -80,7 +80,7 @@ class HardwareReporting:
         durations = getattr(self, 'tick_durations', None)
         if durations:
             figures['tick_duration_ms'] = [round(x * 1e3, 4) for x in durations]
-        from rotation_control.nodes.runtime import end_reason
+        from rotation_control.nodes.node_spin import end_reason
         figures['end_reason'] = end_reason(self.loop_error)
         figures['sim_time'] = self.tick * getattr(self, 'dt', 0.0)
         figures['wall_time'] = time.monotonic() - self._created

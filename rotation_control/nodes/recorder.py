@@ -25,7 +25,7 @@ import sys
 import numpy as np
 from rclpy.node import Node
 
-from rotation_control.nodes.runtime import Parameters
+from rotation_control.nodes.node_spin import Parameters
 from rotation_control.nodes.stamp_sync import StampSync
 from rotation_control.recording.live_view import DEFAULT_HOST, DEFAULT_PORT
 
@@ -255,7 +255,7 @@ class RecorderNode(Node):
 
 def main(args=None):
     """Entry point of the ``recorder`` executable."""
-    from rotation_control.nodes.runtime import run_node
+    from rotation_control.nodes.node_spin import run_node
     sys.exit(run_node(RecorderNode, args, subscriptions_first=True))
 
 

@@ -27,7 +27,7 @@ from rotation_control.estimation.leg_imu_estimator import FLIGHT_ACCEL
 from rotation_control.indices import AngularExcursion, centroidal_state
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
-from rotation_control.nodes.runtime import Parameters
+from rotation_control.nodes.node_spin import Parameters
 from rotation_control.nodes.stamp_sync import StampSync
 from rotation_control.nodes.tick_inputs import subscribe_state
 
@@ -182,7 +182,7 @@ class StateEstimator(Node):
 
 def main(args=None):
     """Entry point of the ``state_estimator`` executable."""
-    from rotation_control.nodes.runtime import run_node
+    from rotation_control.nodes.node_spin import run_node
     sys.exit(run_node(StateEstimator, args, subscriptions_first=True))
 
 

@@ -31,7 +31,7 @@ from sensor_msgs.msg import JointState
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
 from rotation_control.nodes.contact_supervisor import behavior_step
-from rotation_control.nodes.runtime import Parameters
+from rotation_control.nodes.node_spin import Parameters
 from rotation_control.nodes.tick_inputs import subscribe_tick
 from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
 
@@ -102,7 +102,7 @@ class WbcControllerNode(Node):
 
 def main(args=None):
     """Entry point of the ``wbc_controller`` executable."""
-    from rotation_control.nodes.runtime import run_node
+    from rotation_control.nodes.node_spin import run_node
     sys.exit(run_node(WbcControllerNode, args, subscriptions_first=True))
 
 

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """The hook that records an in-process run (`rotation-control run --mcap/--view`).
 
-After each tick the :class:`rotation_control.runner.Runner` has appended to its run log, the
+After each tick the :class:`rotation_control.behavior_runner.Runner` has appended to its run log, the
 hook turns that tick's log entries (the very arrays the ``.npz`` gets) into ROS 2 messages
 (:class:`RunTopics`), encodes each once (CDR) and hands the bytes to every sink: an
 :class:`McapRecorder` and/or a :class:`LiveView`. Log time = the tick's simulated time.

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from rotation_control.behaviors import make_behavior
-from rotation_control.runner import Runner
+from rotation_control.behavior_runner import Runner
 from rotation_control.sim import make_backend
 
 

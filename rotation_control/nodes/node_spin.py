@@ -1,6 +1,6 @@
 # Copyright 2026 rotation_control developers
 # SPDX-License-Identifier: BSD-3-Clause
-"""Running nodes: the ``main()`` shared by every node, diagnostics helpers."""
+"""Spinning a node process: the ``main()`` every node shares, its spin loops, diagnostics helpers."""
 import sys
 import threading
 import time

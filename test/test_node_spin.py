@@ -44,7 +44,7 @@ def test_in_process_hand_over_keeps_order_and_depth(context):
     """
     from std_msgs.msg import String
 
-    from rotation_control.nodes.runtime import SubscriptionLoop
+    from rotation_control.nodes.node_spin import SubscriptionLoop
     source, pub, sink, received = _nodes(context)
     loop = SubscriptionLoop([source, sink], intra_process=True)
     wait_for(lambda: pub.get_subscription_count() == 1, 10, what='the local match')
@@ -68,7 +68,7 @@ def test_a_subscriber_elsewhere_gets_every_message_through_dds(context):
     from std_msgs.msg import String
 
     from rotation_control.nodes import qos
-    from rotation_control.nodes.runtime import SubscriptionLoop
+    from rotation_control.nodes.node_spin import SubscriptionLoop
     source, pub, sink, received = _nodes(context)
     other = Context()
     rclpy.init(context=other, domain_id=context.get_domain_id())
@@ -105,7 +105,7 @@ def test_stall_watch_prints_where_the_loop_is_held_up(capsys):
     import os
     import time
 
-    from rotation_control.nodes.runtime import StallWatch
+    from rotation_control.nodes.node_spin import StallWatch
     watch = StallWatch(0.05)
     for _ in range(10):          # coming round every 10 ms: nothing to report
         watch.beat()
