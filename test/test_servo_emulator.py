@@ -289,3 +289,14 @@ def test_sigint_stops_the_emulator_whatever_its_parent_left(tmp_path, inherited)
             proc.kill()
         log.close()
     assert 'served' in (tmp_path / 'emulator.log').read_text()
+
+
+def test_the_packet_log_keeps_the_newest_and_counts_them_all():
+    """The emulator keeps the last LOG_PACKETS packets (bounded memory over hours) and a count."""
+    from rotation_control.servo.emulator import LOG_PACKETS, ServoBus
+    bus = ServoBus.from_config(load_bus_config('servos.yaml'))
+    ping = p.instruction_packet(1, p.Instruction.PING)
+    packets = p.StreamParser().feed(ping)[0]
+    for _ in range(LOG_PACKETS + 5):
+        bus.handle(packets[0])
+    assert bus.packets_received == LOG_PACKETS + 5 and len(bus.received()) == LOG_PACKETS

@@ -132,9 +132,9 @@ def test_random_and_mutated_packets_never_crash_the_emulator_and_replies_are_val
                     _check_reply(reply)
                     replies += 1
                 bus.step_physics()
-    print(f'seed {seed}: {sent} packets ({mutated} mutated), {len(bus.log)} reached the bus, '
+    print(f'seed {seed}: {sent} packets ({mutated} mutated), {bus.packets_received} reached the bus, '
           f'{parser.corrupt} corrupt ones dropped by the parser, {replies} replies, all valid')
-    assert len(bus.log) > PACKETS // 3 and replies > PACKETS // 10 and parser.corrupt > 0
+    assert bus.packets_received > PACKETS // 3 and replies > PACKETS // 10 and parser.corrupt > 0
 
 
 @pytest.mark.parametrize('seed', SEEDS)

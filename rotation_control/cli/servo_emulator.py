@@ -164,7 +164,7 @@ def run(args):
             _serve(args, faults, bus, link)
         except KeyboardInterrupt:   # Ctrl-C is how it is meant to stop
             pass
-        print(f'servo-emulator: served {len(bus.log)} packets, '
+        print(f'servo-emulator: served {bus.packets_received} packets, '
               f'{link.parser.corrupt} corrupt requests, {sum(bus.refused.values())} writes '
               f'refused {dict(bus.refused)}', flush=True)
     if args.stats:

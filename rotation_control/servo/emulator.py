@@ -23,6 +23,7 @@ from rotation_control.servo.emulated_servo import EmulatedServo
 from rotation_control.servo.protocol import (BROADCAST_ID, HEADER, STATUS, Instruction,
                                              StatusError, crc16, from_le, le, status_packet)
 
+LOG_PACKETS = 10_000   # instruction packets kept for received()
 STEPS = (Instruction.SYNC_WRITE, Instruction.BULK_WRITE)      # one control tick's command
 READS = (Instruction.READ, Instruction.SYNC_READ, Instruction.FAST_SYNC_READ,
          Instruction.BULK_READ, Instruction.FAST_BULK_READ)
@@ -93,7 +94,11 @@ class ServoBus:
         self.physics = physics
         self.faults = Faults()
         self.refused = collections.Counter()   # StatusError name -> writes a servo refused
-        self.log = []                 # every instruction packet received, in order
+        # the last LOG_PACKETS instruction packets received, in order, and how many in all: a
+        # list of every one grew by 70 000 objects in 10 minutes, each full collection walking
+        # them all (stalls beyond a 20 ms reply timeout)
+        self.log = collections.deque(maxlen=LOG_PACKETS)
+        self.packets_received = 0
         self.lock = threading.RLock()
         self._on_line = self.servos
         self._step_pending = False
@@ -137,7 +142,7 @@ class ServoBus:
                     servo.clear_persistent_error()
 
     def received(self, instruction=None):
-        """Instruction packets received so far (optionally only one instruction)."""
+        """The last LOG_PACKETS instruction packets received (optionally of one instruction)."""
         with self.lock:
             return [p for p in self.log if instruction is None or p.instruction == instruction]
 
@@ -149,6 +154,7 @@ class ServoBus:
         """
         with self.lock:
             self.log.append(packet)
+            self.packets_received += 1
             self._on_line = {i: s for i, s in self.servos.items()
                              if not line_baud or BAUD_RATES[s.get('baud_rate')] == line_baud}
             try:
