@@ -31,15 +31,18 @@ class RunRecorder:
 
     def append(self, **values):
         """Append one tick's values, e.g. ``append(t=..., q=..., tau=...)``."""
-        for key, value in values.items():
-            self.series.setdefault(key, []).append(np.array(value, dtype=float))
+        converted = {key: np.array(value, dtype=float) for key, value in values.items()}
+        for key, value in converted.items():
+            self.series.setdefault(key, []).append(value)
 
     def __len__(self):
-        return len(self.series.get('t', []))
+        """Whole ticks recorded: a tick cut short by a signal between two series is not one."""
+        return min((len(values) for values in self.series.values()), default=0)
 
     def arrays(self):
-        """The log as a dict of arrays (as written by :meth:`save`)."""
-        out = {key: np.array(values) for key, values in self.series.items()}
+        """The log as a dict of arrays (as written by :meth:`save`), whole ticks only."""
+        n = len(self)
+        out = {key: np.array(values[:n]) for key, values in self.series.items()}
         r = self.robot   # a run stopped before its first tick: empty series of the right shapes
         for key, shape in (('t', (0,)), ('q', (0, r.nq)), ('v', (0, r.nv)), ('tau', (0, r.na)),
                            ('contact_forces', (0, len(r.contact_names), 3))):
