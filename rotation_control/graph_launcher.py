@@ -4,7 +4,8 @@
 
 Not in the paper. It starts the processes :meth:`rotation_control.launch_graph.Graph.resolve`
 gives, as ``ros2 launch`` starts the same graph file's (``launch/<name>.launch.py``): one
-parameters file per process, its remappings, respawn, SCHED_FIFO where a process asks for it. It
+parameters file per process, its remappings, respawn, the SCHED_FIFO priority a process asks
+for (in ``$ROTATION_CONTROL_REALTIME_PRIORITY``, applied by the process once started). It
 forwards SIGINT (and SIGTERM) to every process for a clean shutdown, escalates to SIGTERM and
 SIGKILL after timeouts, respawns the processes marked so, and exits non-zero when a process dies
 on its own. Children run in their own session so a terminal's Ctrl-C reaches only the launcher,
@@ -22,14 +23,12 @@ from pathlib import Path
 import yaml
 
 from rotation_control.launch_graph import command_line
+from rotation_control.realtime_priority import ENV as REALTIME_ENV
 
 
-def _die_with_parent(realtime_priority=0):
-    """Child pre-exec: own session, SIGTERM when the launcher dies (Linux), SCHED_FIFO."""
+def _die_with_parent():
+    """Child pre-exec: own session, and SIGTERM when the launcher dies (Linux)."""
     os.setsid()
-    if realtime_priority:
-        from rotation_control.realtime_priority import set_fifo
-        set_fifo(realtime_priority)   # refused: the launcher sees it and warns
     try:
         import ctypes
         ctypes.CDLL('libc.so.6', use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
@@ -82,22 +81,17 @@ class Launcher:
 
     def _spawn(self, spec, argv):
         env = dict(self.env, ROTATION_CONTROL_NODE_PROCESS='1')   # quiet stop while importing
-        priority = spec.realtime_priority
+        env.pop(REALTIME_ENV, None)
+        if spec.realtime_priority:   # the process promotes its threads once it has started
+            env[REALTIME_ENV] = str(spec.realtime_priority)
         proc = subprocess.Popen(argv, env=env, stdout=subprocess.PIPE,
                                 stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                preexec_fn=lambda: _die_with_parent(priority))
+                                preexec_fn=_die_with_parent)
         with self._lock:
             self.procs[spec.name] = proc
         spec._argv = argv
         threading.Thread(target=self._pump, args=(spec.name, proc), daemon=True).start()
         self.log(f'[launch] started {spec.name} (pid {proc.pid})')
-        if priority:
-            from rotation_control.realtime_priority import fifo_of
-            granted = fifo_of(proc.pid)
-            self.log(f'[launch] {spec.name} at SCHED_FIFO {priority}' if granted == priority else
-                     f'[launch] warning: {spec.name} runs at normal priority, not SCHED_FIFO '
-                     f'{priority} (needs CAP_SYS_NICE or an rtprio limit); it may miss '
-                     'deadlines under load')
 
     def _pump(self, name, proc):
         for raw in proc.stdout:

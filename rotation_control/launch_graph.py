@@ -21,9 +21,10 @@ parameters and remappings. A graph file has:
     remappings {from: to}, lifecycle, respawn, respawn_delay [s], optional, if, unless,
     realtime_priority}``. ``if``/``unless`` name a boolean argument; ``optional`` processes are
     started only where their package is installed (a ROS 2 install), otherwise skipped with a
-    note; ``realtime_priority`` N > 0 starts every thread of the process under SCHED_FIFO N where
-    permitted (``chrt -f N`` as the ``prefix`` under ros2 launch; the launcher sets it before
-    exec), else at normal priority with a warning.
+    note; ``realtime_priority`` N > 0 runs every thread of the process under SCHED_FIFO N where
+    permitted, from the moment it has started (both launchers pass N in
+    ``$ROTATION_CONTROL_REALTIME_PRIORITY``; :func:`rotation_control.nodes.node_spin.run_node`
+    promotes the threads before it spins), else at normal priority with a warning.
 
 Our launcher, which starts what :meth:`Graph.resolve` gives, is
 :mod:`rotation_control.graph_launcher`.
@@ -272,7 +273,7 @@ def launch_description(graph_name):
     from launch.actions import DeclareLaunchArgument, OpaqueFunction, Shutdown
     from launch_ros.actions import LifecycleNode, Node
 
-    from rotation_control.realtime_priority import fifo_permitted
+    from rotation_control.realtime_priority import ENV as REALTIME_ENV
 
     graph = Graph.load(graph_name)
     params_dir = tempfile.mkdtemp(prefix=f'rotation_control_{graph.name}_')
@@ -293,8 +294,8 @@ def launch_description(graph_name):
                           respawn=spec.respawn, respawn_delay=spec.respawn_delay)
             if not spec.respawn:
                 common['on_exit'] = Shutdown(reason=f'{spec.name} exited')
-            if spec.realtime_priority and fifo_permitted(spec.realtime_priority):
-                common['prefix'] = f'chrt -f {spec.realtime_priority}'
+            if spec.realtime_priority:   # applied by the process once started, as ours
+                common['additional_env'] = {REALTIME_ENV: str(spec.realtime_priority)}
             if spec.lifecycle:
                 actions.append(LifecycleNode(name=spec.nodes[0], namespace='', **common))
             elif spec.executable == COMPOSED_EXECUTABLE:

@@ -10,6 +10,8 @@ hog instead of whenever the scheduler lets it (``rotation-control bench bus_late
 """
 import os
 
+ENV = 'ROTATION_CONTROL_REALTIME_PRIORITY'   # set by either launcher for a realtime process
+
 
 def set_fifo(priority: int) -> str:
     """Run the calling thread under SCHED_FIFO at `priority` (1..99); 0 leaves it as it is.
@@ -46,3 +48,43 @@ def fifo_of(pid: int) -> int:
         return os.sched_getparam(pid).sched_priority
     except OSError:   # gone already
         return 0
+
+
+def promote_threads(priority: int) -> str:
+    """Every thread of this process to SCHED_FIFO `priority` (threads made later inherit it).
+
+    Returns '' on success (or for 0), else why it was refused.
+    """
+    if priority <= 0:
+        return ''
+    try:
+        tids = [int(t) for t in os.listdir('/proc/self/task')]
+    except OSError:
+        tids = [0]
+    for tid in tids:
+        try:
+            os.sched_setscheduler(tid, os.SCHED_FIFO, os.sched_param(int(priority)))
+        except ProcessLookupError:   # a thread that ended meanwhile
+            continue
+        except (AttributeError, PermissionError, OSError) as exc:
+            return (f'cannot run at SCHED_FIFO priority {priority} ({exc}); deadlines may be '
+                    'missed under load (needs CAP_SYS_NICE or an rtprio limit)')
+    return ''
+
+
+def promote_from_environment() -> tuple[int, str]:
+    """Promote every thread to the priority in ``$ROTATION_CONTROL_REALTIME_PRIORITY``, if set.
+
+    Called once a process has started (imports, models, nodes made): a start-up of several CPU
+    seconds at SCHED_FIFO would hold a core that other threads of that priority, the bus loop's
+    among them, cannot take back (FIFO does not share a priority's time). Returns (priority asked
+    for, '' or why it was refused).
+    """
+    text = os.environ.get(ENV, '').strip()
+    if not text:
+        return 0, ''
+    try:
+        priority = int(text)
+    except ValueError:
+        return 0, f'{ENV}={text!r} is not an integer 1..99; running at normal priority'
+    return priority, promote_threads(priority)

@@ -129,20 +129,28 @@ def test_the_bring_up_runs_its_tick_path_at_the_argument_priority():
 
 
 def test_a_realtime_process_runs_every_thread_under_sched_fifo():
-    """The launcher starts a realtime_priority process at SCHED_FIFO: its threads inherit it.
+    """A realtime_priority process promotes every thread to SCHED_FIFO once it has started.
 
-    Where SCHED_FIFO is not permitted the process runs at normal priority and the launcher says
-    so in a warning.
+    The launcher passes the priority in the environment; the process (here the promotion that
+    run_node makes before it spins) moves every thread it has, and a thread made later inherits
+    it. Where SCHED_FIFO is not permitted everything stays at normal priority and the process says
+    why.
     """
     from rotation_control.graph_launcher import Launcher
     from rotation_control.launch_graph import ProcessSpec
     spec = ProcessSpec(name='rt', executable='hardware_interface', realtime_priority=7)
-    code = ('import os, threading\n'
+    code = ('import os, threading, time\n'
+            'from rotation_control.realtime_priority import promote_from_environment\n'
             'def show(who):\n'
             '    print(who, os.sched_getscheduler(0), os.sched_getparam(0).sched_priority)\n'
-            'show("main")\n'
-            't = threading.Thread(target=show, args=("thread",)); t.start(); t.join()\n')
-    lines, log = [], []
+            'done = threading.Event()\n'
+            'early = threading.Thread(target=lambda: (done.wait(), show("early")))\n'
+            'early.start()\n'
+            'show("before")\n'
+            'print("promoted", *promote_from_environment())\n'
+            'show("main"); done.set(); early.join()\n'
+            't = threading.Thread(target=show, args=("later",)); t.start(); t.join()\n')
+    lines = []
 
     class Sink:
         def write(self, text):
@@ -151,19 +159,23 @@ def test_a_realtime_process_runs_every_thread_under_sched_fifo():
         def flush(self):
             pass
 
-    launcher = Launcher([spec], log=log.append, output=Sink())
+    launcher = Launcher([spec], log=lambda line: None, output=Sink())
     launcher._spawn(spec, [sys.executable, '-c', code])
-    assert launcher.procs['rt'].wait(timeout=30) == 0
+    assert launcher.procs['rt'].wait(timeout=60) == 0
     launcher.stop()
     deadline = time.monotonic() + 5
-    while len(lines) < 2 and time.monotonic() < deadline:
+    while len(lines) < 5 and time.monotonic() < deadline:
         time.sleep(0.05)
+    shown = {line.split()[1]: line.split()[2:] for line in lines if len(line.split()) == 4}
+    assert shown['before'] == [str(os.SCHED_OTHER), '0']   # the start-up at normal priority
     if fifo_permitted(7):
-        assert sorted(lines) == [f'[rt] main {os.SCHED_FIFO} 7', f'[rt] thread {os.SCHED_FIFO} 7']
-        assert '[launch] rt at SCHED_FIFO 7' in log
+        assert '[rt] promoted 7' in lines
+        for who in ('main', 'early', 'later'):
+            assert shown[who] == [str(os.SCHED_FIFO), '7'], (who, lines)
     else:
-        assert sorted(lines) == [f'[rt] main {os.SCHED_OTHER} 0', f'[rt] thread {os.SCHED_OTHER} 0']
-        assert any('warning: rt runs at normal priority' in line for line in log)
+        assert any(line.startswith('[rt] promoted 7 cannot run at SCHED_FIFO') for line in lines)
+        for who in ('main', 'early', 'later'):
+            assert shown[who] == [str(os.SCHED_OTHER), '0'], (who, lines)
 
 
 class _Recorder:
@@ -221,8 +233,8 @@ def test_launch_description_starts_what_the_launcher_starts(name, overrides, mon
         assert node.kwargs['respawn'] == spec.respawn
         assert ('on_exit' in node.kwargs) != spec.respawn
         priority = spec.realtime_priority
-        assert node.kwargs.get('prefix') == (
-            f'chrt -f {priority}' if priority and fifo_permitted(priority) else None)
+        assert node.kwargs.get('additional_env') == (
+            {'ROTATION_CONTROL_REALTIME_PRIORITY': str(priority)} if priority else None)
 
 
 def test_cli_dry_run_prints_every_process(capsys):

@@ -54,8 +54,9 @@ nodes:
     behavior: ${behavior}
 
 processes:
-  # the tick's path at SCHED_FIFO, every thread: a thread preempted while it holds the GIL stalls
-  # the process's others, and a controller behind a CPU hog leaves the bus on safe commands
+  # the tick's path at SCHED_FIFO, every thread, once started: a thread preempted while it holds
+  # the GIL stalls the process's others, and a controller behind a CPU hog leaves the bus on
+  # safe commands
   - {name: hardware_interface, executable: hardware_interface, lifecycle: true,
      realtime_priority: '${realtime_priority}'}
   - {name: state_estimator, executable: state_estimator, unless: composed,

@@ -62,7 +62,13 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
             next_service = 0.0
             watch = StallWatch.from_environment()
             from rotation_control.heap_freeze import HeapFreeze
+            from rotation_control.realtime_priority import promote_from_environment
             frozen = HeapFreeze()   # full collections would stall the ticks for tens of ms
+            priority, problem = promote_from_environment()   # started: now the loop's class
+            if priority:
+                print(f'warning: {problem}' if problem else
+                      f'every thread at SCHED_FIFO priority {priority}', file=sys.stderr,
+                      flush=True)
             while code == 0 and rclpy.ok() and not STOP.is_set():
                 watch.beat()
                 frozen.poll()
