@@ -61,19 +61,10 @@ def _wait(predicate, timeout, what):
         time.sleep(0.2)
 
 
-def _records(path):
-    out = []
-    for line in path.read_text().splitlines() if path.exists() else []:
-        try:
-            out.append(json.loads(line))
-        except json.JSONDecodeError:    # the line being written
-            pass
-    return out
-
-
 def run(args):
     """Soak; return the driver's bus errors, the loop's figures and the stand's."""
     from rotation_control.benchmarks.graph import LineSink
+    from rotation_control.servo.emulator_stats import read_records
     from rotation_control.config_files import load_yaml
     from rotation_control.graph_launcher import Launcher
     from rotation_control.launch_graph import Graph
@@ -117,7 +108,7 @@ def run(args):
                 'stats_path': str(hw_stats)})
             launcher = Launcher(specs, env=env, log=lines.append, output=LineSink(lines))
             launcher.start()
-            _wait(lambda: any(any(s['tau']) for s in _records(sim_stats)) or not launcher.poll(),
+            _wait(lambda: any(any(s['tau']) for s in read_records(sim_stats)) or not launcher.poll(),
                   180.0, 'the first controller command')
             if not launcher.poll():
                 raise RuntimeError('bus_soak: the graph stopped:\n' + '\n'.join(lines[-20:]))
@@ -140,7 +131,7 @@ def run(args):
             for proc in hog_procs:
                 proc.wait()
         hardware = json.loads(hw_stats.read_text()) if hw_stats.exists() else {}
-        sim = _records(sim_stats)
+        sim = read_records(sim_stats)
     fifo = {'bus_loop': priority, 'emulator': priority + 10 if 'SCHED_FIFO' in ready else 0}
     return _figures(hardware, sim, codes, seconds, hogs, rate, config, args, load_before,
                     load_end, fifo)

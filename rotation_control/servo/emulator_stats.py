@@ -11,6 +11,21 @@ only sees through joint readings.
 """
 import json
 import time
+from pathlib import Path
+
+
+def read_records(path):
+    """The records of `path` so far: none before it exists; a line being written is skipped."""
+    path = Path(path)
+    if not path.exists():
+        return []
+    out = []
+    for line in path.read_text().splitlines():
+        try:
+            out.append(json.loads(line))
+        except json.JSONDecodeError:   # the line being written
+            pass
+    return out
 
 
 class RecordingPhysics:

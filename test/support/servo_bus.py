@@ -4,7 +4,6 @@
 
 The emulator on a pty, its bus config and statistics.
 """
-import json
 import sys
 
 from support.graph import log_text, wait_for
@@ -17,17 +16,9 @@ EMULATOR_PRIORITY = 60   # the graph's realtime_priority (50) + 10, as bench bus
 
 
 def read_lines(path):
-    """The JSON lines of `path` so far (none before it exists; a line being written is skipped)."""
-    if not path.exists():
-        return []
-    lines = path.read_text().splitlines()
-    out = []
-    for line in lines:
-        try:
-            out.append(json.loads(line))
-        except json.JSONDecodeError:   # the line being written
-            pass
-    return out
+    """The emulator's statistics records in `path` so far (emulator_stats.read_records)."""
+    from rotation_control.servo.emulator_stats import read_records
+    return read_records(path)
 
 
 def servo_config(tmp):
