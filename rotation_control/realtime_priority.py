@@ -13,16 +13,18 @@ import os
 ENV = 'ROTATION_CONTROL_REALTIME_PRIORITY'   # set by either launcher for a realtime process
 
 
-def set_fifo(priority: int) -> str:
-    """Run the calling thread under SCHED_FIFO at `priority` (1..99); 0 leaves it as it is.
+def set_fifo(priority: int, thread: int = 0) -> str:
+    """Run `thread` (a thread id; 0: the calling one) under SCHED_FIFO at `priority` (1..99).
 
-    Returns '' on success (or for 0), else why it was refused (needs CAP_SYS_NICE or an rtprio
-    limit); the caller logs that and runs on at normal priority.
+    0 leaves it as it is. Returns '' on success (or for 0), else why it was refused (needs
+    CAP_SYS_NICE or an rtprio limit); the caller logs that and runs on at normal priority.
     """
     if priority <= 0:
         return ''
     try:
-        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(int(priority)))
+        os.sched_setscheduler(thread, os.SCHED_FIFO, os.sched_param(int(priority)))
+    except ProcessLookupError:   # a thread that ended meanwhile
+        return ''
     except (AttributeError, PermissionError, OSError) as exc:
         return (f'cannot run at SCHED_FIFO priority {priority} ({exc}); deadlines may be missed '
                 'under load (needs CAP_SYS_NICE or an rtprio limit)')
@@ -40,35 +42,19 @@ def fifo_permitted(priority: int) -> bool:
     return True
 
 
-def fifo_of(pid: int) -> int:
-    """The SCHED_FIFO priority of process (main thread) `pid`; 0 when it is not SCHED_FIFO."""
-    try:
-        if os.sched_getscheduler(pid) != os.SCHED_FIFO:
-            return 0
-        return os.sched_getparam(pid).sched_priority
-    except OSError:   # gone already
-        return 0
-
-
 def promote_threads(priority: int) -> str:
     """Every thread of this process to SCHED_FIFO `priority` (threads made later inherit it).
 
     Returns '' on success (or for 0), else why it was refused.
     """
-    if priority <= 0:
-        return ''
     try:
         tids = [int(t) for t in os.listdir('/proc/self/task')]
     except OSError:
         tids = [0]
     for tid in tids:
-        try:
-            os.sched_setscheduler(tid, os.SCHED_FIFO, os.sched_param(int(priority)))
-        except ProcessLookupError:   # a thread that ended meanwhile
-            continue
-        except (AttributeError, PermissionError, OSError) as exc:
-            return (f'cannot run at SCHED_FIFO priority {priority} ({exc}); deadlines may be '
-                    'missed under load (needs CAP_SYS_NICE or an rtprio limit)')
+        problem = set_fifo(priority, tid)
+        if problem:
+            return problem
     return ''
 
 

@@ -13,6 +13,7 @@ so that every reply is timed, not cut off; the figures are the latency distribut
 replies that a given timeout would have missed.
 """
 import math
+import os
 import subprocess
 import sys
 import tempfile
@@ -40,13 +41,6 @@ def add_arguments(parser):
     parser.add_argument('--realtime-priority', type=int, default=0, metavar='N',
                         help='SCHED_FIFO priority of the reader, and N + 10 of the emulator '
                              '(as the servo_bringup graph and the servos); 0: normal')
-
-
-def _load():
-    try:
-        return float(Path('/proc/loadavg').read_text().split()[0])
-    except (OSError, ValueError, IndexError):
-        return float('nan')
 
 
 def run(args):
@@ -110,7 +104,7 @@ def run(args):
     ms = np.asarray(latencies) * 1e3
     figures = {'reads': len(ms), 'failed_reads_at_timeout': failures, 'hogs': hogs,
                'realtime_priority': priority,
-               'physics': args.physics, 'load_average_1min': _load(),
+               'physics': args.physics, 'load_average_1min': os.getloadavg()[0],
                'rate_hz': rate, 'timeout_used_ms': args.timeout * 1e3,
                'latency_ms': {'median': float(np.median(ms)), 'p99': float(np.percentile(ms, 99)),
                               'p99.9': float(np.percentile(ms, 99.9)), 'max': float(ms.max())},

@@ -46,13 +46,6 @@ def add_arguments(parser):
                         help='ROS_DOMAIN_ID of the graph (default: from the process id)')
 
 
-def _load():
-    try:
-        return float(Path('/proc/loadavg').read_text().split()[0])
-    except (OSError, ValueError, IndexError):
-        return float('nan')
-
-
 def _wait(predicate, timeout, what):
     deadline = time.monotonic() + timeout
     while not predicate():
@@ -114,11 +107,11 @@ def run(args):
                 raise RuntimeError('bus_soak: the graph stopped:\n' + '\n'.join(lines[-20:]))
             hog_procs = [subprocess.Popen([sys.executable, '-c', 'while True: pass'])
                          for _ in range(hogs)]
-            load_before = _load()
+            load_before = os.getloadavg()[0]
             end = time.monotonic() + seconds
             while time.monotonic() < end and launcher.poll():
                 time.sleep(0.5)
-            load_end = _load()
+            load_end = os.getloadavg()[0]
         finally:
             for proc in hog_procs:
                 proc.terminate()
@@ -132,7 +125,10 @@ def run(args):
                 proc.wait()
         hardware = json.loads(hw_stats.read_text()) if hw_stats.exists() else {}
         sim = read_records(sim_stats)
-    fifo = {'bus_loop': priority, 'emulator': priority + 10 if 'SCHED_FIFO' in ready else 0}
+    granted = any(line.startswith('[hardware_interface]')
+                  and f'every thread at SCHED_FIFO priority {priority}' in line for line in lines)
+    fifo = {'bus_loop': priority if granted else 0,
+            'emulator': priority + 10 if 'SCHED_FIFO' in ready else 0}
     return _figures(hardware, sim, codes, seconds, hogs, rate, config, args, load_before,
                     load_end, fifo)
 

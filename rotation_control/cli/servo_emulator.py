@@ -147,14 +147,13 @@ def run(args):
             raise ConfigError('--stats needs a simulator: --physics mujoco or lcp')
         bus.physics = RecordingPhysics(physics, args.stats, lambda: sum(
             s.get('torque_enable') for s in bus.servos.values()))
-    # every thread of the process, not only the serving one: a thread at normal priority that a
-    # load preempts while it holds the GIL would stall the serving thread as long
+    # before the serving thread starts, so that it and every other thread inherit it: a thread at
+    # normal priority that a load preempts while it holds the GIL would stall the serving one
     from rotation_control.realtime_priority import set_fifo
     problem = set_fifo(args.realtime_priority)
     if problem:
         print(f'servo-emulator: {problem}', flush=True)
-    with PtyLink(bus, args.link, pace=args.pace,
-                 realtime_priority=0 if problem else args.realtime_priority) as link:
+    with PtyLink(bus, args.link, pace=args.pace) as link:
         fifo = f', SCHED_FIFO {args.realtime_priority}' if args.realtime_priority and not problem \
             else ''
         print(f'servo-emulator: {len(bus.servos)} servos (IDs {min(bus.servos)}-'

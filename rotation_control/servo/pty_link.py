@@ -61,10 +61,8 @@ class PtyLink:
     Use as a context manager or call :meth:`start` / :meth:`stop`.
     """
 
-    def __init__(self, bus, link=None, pace=False, realtime_priority=0):
+    def __init__(self, bus, link=None, pace=False):
         self.bus = bus
-        self.realtime_priority = realtime_priority   # SCHED_FIFO of the serving thread (0: off)
-        self.realtime_problem = ''
         self.link = Path(link) if link else None
         self.pace = pace
         self.master = self.slave = None
@@ -147,8 +145,6 @@ class PtyLink:
             time.sleep(0.0005)
 
     def _serve(self):
-        from rotation_control.realtime_priority import set_fifo
-        self.realtime_problem = set_fifo(self.realtime_priority)
         while not self._stop.is_set():
             master = self.master
             if master is None:
