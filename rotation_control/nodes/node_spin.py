@@ -19,8 +19,9 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
     rclpy's own signal handlers are off: SIGINT and SIGTERM set a flag the spin loop checks at
     least every 0.1 s (no exception thrown into a callback half-way), then each node is closed
     (``node.close()``: safe command, statistics) while its context is still valid, and
-    destroyed. `after_create(node)` may return a non-zero code (a lifecycle autostart that
-    failed), which ends the process with that code.
+    destroyed. From then on the process exits with its code within TEARDOWN_LIMIT, even when DDS
+    teardown hangs (:mod:`rotation_control.teardown_watchdog`). `after_create(node)` may return
+    a non-zero code (a lifecycle autostart that failed), which ends the process with that code.
 
     `subscriptions_first`: serve the nodes' subscriptions from one reusable wait set
     (:class:`SubscriptionLoop`) and everything else (services, timers) through the executor
@@ -86,14 +87,32 @@ def run_node(factory, args=None, after_create=None, subscriptions_first=False):
             print(f"{getattr(make, '__name__', 'node')}: error: {' '.join(str(exc).split())}",
                   file=sys.stderr, flush=True)
             code = 2
+        except Exception:
+            code = 1     # the traceback follows; a hung teardown exits with 1 too
+            raise
         finally:
             for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
                 signal.signal(sig, signal.SIG_IGN)
             for node in nodes:
                 getattr(node, 'close', lambda: None)()
+            # Ours is done (safe command, statistics, logs); DDS's part gets a bounded time.
+            from rotation_control.teardown_watchdog import exit_after
+            exit_after(TEARDOWN_LIMIT, code,
+                       f'{_process_name(nodes)}: DDS teardown unfinished after '
+                       f'{TEARDOWN_LIMIT:g} s (the Fast DDS deadlock of a peer that died '
+                       f'unannounced, eProsima/Fast-DDS#6502; stacks above); exiting with code '
+                       f'{code}')
+            for node in nodes:
                 executor.remove_node(node)
                 node.destroy_node()
     return code
+
+
+TEARDOWN_LIMIT = 4.0  # s from the end of the nodes' own closing to the process's exit, at most
+
+
+def _process_name(nodes):
+    return '+'.join(node.get_name() for node in nodes) or 'node process'
 
 
 SERVICE_PERIOD = 0.05  # s, between executor passes for services and timers
