@@ -25,6 +25,8 @@ zero_work:                    # v_{t+h} = J (v + h a) -> 0, weight W_v = normali
                               #   the paper's W_v = 1000 on RC-1 (3.92 kg, 0.567 m), the same
                               #   balance against the momentum and torque terms at any size;
                               #   `weight:` instead sets W_v itself
+  hard: false                 # true: J (v + h a) = 0 as equalities on the offered points (not in
+                              #   the paper; a tick it makes infeasible is solved weighted)
 regularization:               # not in the paper: 1/2 w ||x||^2 on a, tau and gamma keeps the QP strictly
   weight_a: 1.0e-6            #   convex (weights in the QP's SI units: a in m/s², rad/s²; tau in N·m;
   weight_tau: 1.0e-4          #   gamma unitless)

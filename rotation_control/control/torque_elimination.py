@@ -63,13 +63,13 @@ class TorqueFreeProblem(QpMatrices):
 
 def eliminate_torques(problem):
     """The :class:`TorqueFreeProblem` of a full WbcProblem (x = (tau, gamma, a, lambda))."""
-    na = problem.vars.na
-    joint_rows = problem.A[6:]
+    na, nv = problem.vars.na, problem.vars.nv
+    joint_rows = problem.A[6:nv]   # rows past nv (hard contact rows) have no tau
     if not np.array_equal(joint_rows[:, :na], -np.eye(na)):
         raise ValueError('eliminate_torques needs the joint rows of Eq. 2 as [-I, 0, M_a, -J_a^T]')
     # joint rows: -tau + A_y y = b  ->  tau = A_y y - b
     T = joint_rows[:, na:]
-    t0 = -problem.b[6:]
+    t0 = -problem.b[6:nv]
     H, g = problem.H, problem.g
     H_tt, H_yt = H[:na, :na], H[na:, :na]
     cross = H_yt @ T
@@ -78,6 +78,8 @@ def eliminate_torques(problem):
     C = np.vstack([problem.C[:, na:], T])
     l = np.concatenate([problem.l, problem.lb[:na] - t0])
     u = np.concatenate([problem.u, problem.ub[:na] - t0])
-    return TorqueFreeProblem(Hy, gy, problem.A[:6, na:], problem.b[:6], C, l, u,
+    A = np.vstack([problem.A[:6, na:], problem.A[nv:, na:]])
+    b = np.concatenate([problem.b[:6], problem.b[nv:]])
+    return TorqueFreeProblem(Hy, gy, A, b, C, l, u,
                              problem.lb[na:], problem.ub[na:], problem.vars, T, t0,
                              problem.context, None, problem)

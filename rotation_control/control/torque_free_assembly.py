@@ -35,7 +35,8 @@ import numpy as np
 from rotation_control._jit import njit
 from rotation_control.control.actuator_limits import torque_bounds
 from rotation_control.control.torque_elimination import TorqueFreeProblem, eliminate_torques
-from rotation_control.control.wbc_problem import build_problem, joint_acceleration_bounds
+from rotation_control.control.wbc_problem import (build_problem, joint_acceleration_bounds,
+                                                  with_hard_contacts)
 
 # the kernel's slots that take one objective each (the momentum slot: one per rows; the
 # 'acceleration_rows' slot any number)
@@ -225,6 +226,8 @@ class QpAssembler:
             fixed.blend_w, 0.0 if zero_work is None else float(zero_work.weight), float(reg[0]),
             float(reg[1]), float(reg[2]), 0.0 if lam is None else float(lam.weight),
             float(robot.friction), tau_lo, tau_hi, a_lo, a_hi)
+        if ctx.hard_contacts and vs.npoints:
+            A, b = with_hard_contacts(A, b, ctx, 1)   # y = (gamma, a, lambda)
         return TorqueFreeProblem(H, g, A, b, C, l, u, lb, ub, vs, T, ctx.h[6:], ctx,
                                  self.objectives)
 

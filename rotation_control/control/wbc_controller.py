@@ -179,6 +179,10 @@ class WholeBodyController:
         self.clipped_targets = 0   # torque-consistent targets cut back by a joint limit
         self.assembler = QpAssembler(self.objectives, self.eliminate_torques)
         self.failures = 0
+        # zero_work.hard: the contact condition as equalities; a tick it makes infeasible (an
+        # impact faster than the effort can stop in one step) is solved with the weighted one
+        self.hard_contacts = bool(self.config['zero_work'].get('hard', False))
+        self.soft_contact_retries = 0
         # (ctx, pass-1 solution, its point forces or None, kept) of this tick's first pass, or
         # None: what control/supervisor_decisions.py explains
         self.last_first_pass = None
@@ -225,7 +229,8 @@ class WholeBodyController:
                              excursion_rotation=excursion_rotation, targets=targets,
                              points=points, vars=QpVariables(robot.nv, robot.na, points.count),
                              joint_limit_margin=self._limit_margin,
-                             joint_limit_horizon=self._limit_horizon)
+                             joint_limit_horizon=self._limit_horizon,
+                             hard_contacts=self.hard_contacts)
         self._lap('context', t0)
         return ctx
 
@@ -236,12 +241,19 @@ class WholeBodyController:
         joint near a limit, in flight, cannot always be stopped within one tick's effort); when
         they make the QP infeasible it is solved once more without them, so the tick still gets
         the controller's torques rather than the damping fallback (MuJoCo's own limit remains).
+        Before that, a QP with hard contacts (``zero_work.hard``) that is infeasible is solved
+        with the weighted condition (``soft_contact_retries`` counts them).
         """
         t0 = time.perf_counter()
         problem = self.build(ctx)
         t0 = self._lap('build', t0)
         solution = self.solve_problem(problem)
         self._lap('solve', t0)
+        if not solution.found and ctx.hard_contacts:   # the paper's weighted condition then
+            ctx = ControlContext(**{**ctx.__dict__, 'hard_contacts': False})
+            self.soft_contact_retries += 1
+            problem = self.build(ctx)
+            solution = self.solve_problem(problem)
         if not solution.found and not ctx.relax_joint_limits:
             relaxed = ControlContext(**{**ctx.__dict__, 'relax_joint_limits': True})
             retry = self.build(relaxed)

@@ -4,6 +4,8 @@
 
     min_x  sum_k 1/2 ||A_k x - b_k||^2_{W_k}               (objectives, incl. 1/2 ||v_{t+h}||^2_Wv)
     s.t.   M a + h = S^T tau + J^T lambda                   (Eq. 2; h = Coriolis, gravity, damping)
+           h J a = -J v                                     (only with zero_work.hard: the
+                                                            contact condition held, not weighed)
            lambda_N >= 0,  |lambda_T,i| <= mu lambda_N     (linearized friction pyramid, per point)
            tau_lo(qd) <= tau <= tau_hi(qd),  0 <= gamma <= 1  (actuator envelope at the present
                                                             joint speed qd, blend range)
@@ -56,6 +58,7 @@ class ControlContext:
     joint_limit_margin: float | None = None   # rad kept clear of each position limit (config/wbc.yaml)
     joint_limit_horizon: float | None = None  # s over which the new joint rate may approach a limit (dt)
     relax_joint_limits: bool = False   # drop the joint-limit bounds (the retry of an infeasible QP)
+    hard_contacts: bool = False   # the points' zero-work condition as equalities (zero_work.hard)
     fixed: Any = None        # the contact-independent QP part, shared by both passes (a FixedBlock,
     # or the compiled assembly's inputs: control/torque_free_assembly)
 
@@ -231,6 +234,20 @@ def _friction_rows(npoints, mu):
     return rows
 
 
+def with_hard_contacts(A, b, ctx, a_start):
+    """(A, b) with the contact points' zero-work condition as equalities: h J a = -J v.
+
+    Section V weighs J (v + h a) -> 0 (Wv); a weighted condition lets the QP plan load on a point
+    it also plans to move, which the plant does not give (docs/design/forward_roll.md, items 9
+    and 11). Held hard, every offered point is still after the step. `a_start` is the first
+    column of a in the decision vector.
+    """
+    J = ctx.points.stacked_jacobian()
+    rows = np.zeros((J.shape[0], A.shape[1]))
+    rows[:, a_start:a_start + ctx.robot.nv] = ctx.dt * J
+    return np.vstack([A, rows]), np.concatenate([b, -J @ ctx.v])
+
+
 def build_problem(ctx, objectives):
     """Assemble the QP for context `ctx` and a list of objectives (see control/objectives).
 
@@ -259,6 +276,8 @@ def build_problem(ctx, objectives):
     if vs.npoints:
         A[:, vs.lam] = -ctx.points.stacked_jacobian().T
     b = -ctx.h
+    if ctx.hard_contacts and vs.npoints:
+        A, b = with_hard_contacts(A, b, ctx, vs.a.start)
     # friction pyramid: rows (+-1 on a tangent, -mu on the normal) <= 0
     C = np.zeros((FRICTION_ROWS * vs.npoints, n))
     C[:, vs.lam] = _friction_rows(vs.npoints, robot.friction)
