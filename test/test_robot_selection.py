@@ -52,7 +52,7 @@ def test_per_robot_controller_settings_and_size_normalised_zero_work_weight():
     assert load_config({'pose': {'kd': 7.0}}, robot=hc1)['pose']['kd'] == 7.0
     assert load_config({'pose': {'natural_frequency': 2.0}})['pose'] == {
         'weight': 1.0, 'kp': 4.0, 'kd': 4.0}
-    assert load_config({'zero_work': {'weight': 5.0}})['zero_work'] == {'weight': 5.0}
+    assert load_config({'zero_work': {'weight': 5.0}})['zero_work'] == {'weight': 5.0, 'hard': False}
 
 
 def test_armature_and_damping_per_joint_from_the_robot_config(tiny_robot_files):
