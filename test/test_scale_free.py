@@ -56,6 +56,18 @@ def test_settings_scale_with_height_and_weight(robots):
     assert len(ratios) == 1
 
 
+def test_touching_without_a_qp_is_the_robots_contact_margin(robots):
+    """hold's touch height is each robot's contact margin: RC-1's 5 mm, the same height ratio."""
+    from rotation_control.nodes.behavior_steps import BehaviorStep, touch_height
+    assert touch_height(robots['humanoid']) == pytest.approx(0.005, rel=1e-12)
+    ratios = {round(touch_height(r) / r.height, 12) for r in robots.values()}
+    assert len(ratios) == 1
+    hc1 = robots['hc1']
+    step = BehaviorStep(make_behavior('hold', hc1))
+    assert step.touch_height == pytest.approx(0.005 * hc1.height / robots['humanoid'].height)
+    assert BehaviorStep(make_behavior('hold', hc1), touch=0.02).touch_height == 0.02
+
+
 def test_a_scaled_setting_of_the_wrong_form_is_a_clear_error(robots):
     from rotation_control.control.wbc_controller import load_config
     from rotation_control.errors import ConfigError

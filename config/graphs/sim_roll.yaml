@@ -50,7 +50,6 @@ nodes:                       # parameters of each node, wherever it runs
     robot: ${robot}
     behavior: ${behavior}
     control_rate: ${control_rate}         # Hz
-    touch_height: 0.005      # m (behaviors without a QP)
     sim: ${sim}              # the behavior's by_sim settings for this simulator
   wbc_controller:
     use_sim_time: true

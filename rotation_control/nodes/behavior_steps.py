@@ -20,7 +20,16 @@ from rotation_control.control.wbc_controller import hold_position
 from rotation_control.indices import AngularExcursion
 from rotation_control.nodes.conversions import quat_to_matrix
 
-TOUCH_HEIGHT = 0.005   # [m] behaviors without a QP: geometry this close to the ground touches
+
+def touch_height(robot):
+    """Height [m] below which a behavior without a QP counts geometry as touching.
+
+    The controller config's ``contact_margin`` for `robot` (config/wbc.yaml, a fraction of its
+    height): what the QP offers as candidate points, so both mean the same; 5 mm on RC-1.
+    """
+    from rotation_control.control.body_scale import scaled
+    from rotation_control.control.wbc_controller import load_config
+    return float(scaled(load_config(robot=robot)['contact_margin'], robot, 'contact_margin'))
 
 
 def excursion_from(vector, quat_xyzw):
@@ -34,14 +43,14 @@ class BehaviorStep:
     Args:
         behavior: a behavior of :mod:`rotation_control.behaviors`.
         touch_height: ``hold``-like behaviors: geometry whose lowest point is below this height
-            above the ground counts as touching [m] (default :data:`TOUCH_HEIGHT`).
+            above the ground counts as touching [m] (default: :func:`touch_height` of the robot).
     """
 
-    def __init__(self, behavior, touch_height=TOUCH_HEIGHT):
+    def __init__(self, behavior, touch=None):
         self.behavior = behavior
         self.robot = behavior.robot
         self.qp = getattr(behavior, 'controller', None)
-        self.touch_height = float(touch_height)
+        self.touch_height = touch_height(self.robot) if touch is None else float(touch)
         self.names = self.robot.contact_names
         self.last_ok = True
         self.reused_first_pass = 0   # second passes that started from this tick's first pass
@@ -55,10 +64,12 @@ class BehaviorStep:
     def active_contacts(self, state, centroidal, excursion, touch_height=None):
         """Names of the contacts the controller may use this tick.
 
-        `touch_height` overrides the step's for behaviors without a QP.
+        `touch_height` [m] overrides the step's for behaviors without a QP (None or negative:
+        the step's).
         """
         if self.qp is None:
-            height = self.touch_height if touch_height is None else float(touch_height)
+            height = (self.touch_height if touch_height is None or touch_height < 0
+                      else float(touch_height))
             touching = self._touching(state.q, height)
             self.decisions = (self.robot, touching, height)
             return touching

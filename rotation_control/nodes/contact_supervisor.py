@@ -19,7 +19,6 @@ from std_msgs.msg import String
 
 from rotation_control.nodes import conversions as cv
 from rotation_control.nodes import qos
-from rotation_control.nodes.behavior_steps import TOUCH_HEIGHT
 from rotation_control.nodes.node_spin import Parameters
 from rotation_control.nodes.tick_inputs import subscribe_tick
 from rotation_control.sim.backend_interface import DEFAULT_CONTROL_RATE
@@ -30,7 +29,8 @@ PARAMETERS = {
     'control_rate': (DEFAULT_CONTROL_RATE, 'control rate [Hz] (the QP time step)'),
     'sim': ('', "simulator the robot is in (mujoco | lcp; '' on a robot): picks the "
             "behavior's by_sim settings"),
-    'touch_height': (TOUCH_HEIGHT, 'behaviors without a QP: touching below this height [m]'),
+    'touch_height': (-1.0, 'behaviors without a QP: touching below this height [m]; negative: '
+                     "the robot's contact margin (config/wbc.yaml, a fraction of its height)"),
 }
 
 
