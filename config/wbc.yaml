@@ -28,8 +28,8 @@ zero_work:                    # v_{t+h} = J (v + h a) -> 0, weight W_v = normali
   hard: false                 # true: J (v + h a) = 0 as equalities on the offered points (not in
                               #   the paper; a tick it makes infeasible is solved weighted)
 regularization:               # not in the paper: 1/2 w ||x||^2 on a, tau and gamma keeps the QP strictly
-  weight_a: 1.0e-6            #   convex (weights in the QP's SI units: a in m/s², rad/s²; tau in N·m;
-  weight_tau: 1.0e-4          #   gamma unitless)
+  normalised_weight_a: 2.0242388146609913e-07   #   convex; on a x (m l)^2 as zero_work's (RC-1: 1e-6;
+  weight_tau: 1.0e-4          #   `weight_a:` sets it itself), tau in N·m, gamma unitless
   weight_gamma: 1.0e-8
 regularization_lambda:        # not in the paper: 1/2 w ||lambda||^2 on the contact forces [N]: strict
   weight: 1.0e-6              #   convexity in every pass; 1e-5 ends the MuJoCo roll after one cycle

@@ -31,6 +31,17 @@ def test_hc1_stands_20_s_at_60_hz(hc1, sim):
     stand_and_check(hc1, sim, [hc1.contact_index(link) for link in hc1.feet.values()])
 
 
+def test_hc1_stands_with_daqp_in_the_loop(hc1):
+    """The same 20 s with DAQP as the controller's solver (it stays measured beside ProxSuite).
+
+    With the acceleration regularization at a fixed 1e-6 (RC-1's) DAQP ran out of its 300
+    active-set changes from the first tick on (26 of the first 240 ticks) and HC-1 fell; scaled
+    as the zero-work weight (normalised_weight_a) it solves every tick.
+    """
+    stand_and_check(hc1, 'mujoco', [hc1.contact_index(link) for link in hc1.feet.values()],
+                    solver='daqp')
+
+
 def test_hc1_with_the_papers_pose_damping_falls(hc1):
     """Negative control for the gains in config/hc1.yaml.
 

@@ -53,6 +53,8 @@ def test_per_robot_controller_settings_and_size_normalised_zero_work_weight():
     assert load_config({'pose': {'natural_frequency': 2.0}})['pose'] == {
         'weight': 1.0, 'kp': 4.0, 'kd': 4.0}
     assert load_config({'zero_work': {'weight': 5.0}})['zero_work'] == {'weight': 5.0, 'hard': False}
+    regularization = load_config({'regularization': {'weight_a': 5.0}})['regularization']
+    assert regularization['weight_a'] == 5.0 and 'normalised_weight_a' not in regularization
 
 
 def test_armature_and_damping_per_joint_from_the_robot_config(tiny_robot_files):

@@ -56,6 +56,18 @@ def test_settings_scale_with_height_and_weight(robots):
     assert len(ratios) == 1
 
 
+def test_acceleration_regularization_scales_as_the_zero_work_weight(robots):
+    """w_a / Wv is RC-1's on every robot, and RC-1 keeps its 1e-6 exactly."""
+    ratios = set()
+    for name, robot in robots.items():
+        objectives = {o.name: o for o in WholeBodyController(robot).objectives}
+        w_a = objectives['regularization'].weights[0]
+        if name == 'humanoid':
+            assert w_a == 1e-6
+        ratios.add(round(w_a / objectives['zero_work'].weight, 15))
+    assert len(ratios) == 1
+
+
 def test_touching_without_a_qp_is_the_robots_contact_margin(robots):
     """hold's touch height is each robot's contact margin: RC-1's 5 mm, the same height ratio."""
     from rotation_control.nodes.behavior_steps import BehaviorStep, touch_height

@@ -74,10 +74,11 @@ def _merge_section(base, layer):
             for k in other:
                 merged.pop(k, None)
     merged.update(layer)
-    if 'weight' in layer:
-        merged.pop('normalised_weight', None)
-    if 'normalised_weight' in layer:
-        merged.pop('weight', None)
+    for suffix in ('', '_a'):   # a weight given one way replaces the other way's
+        if f'weight{suffix}' in layer:
+            merged.pop(f'normalised_weight{suffix}', None)
+        if f'normalised_weight{suffix}' in layer:
+            merged.pop(f'weight{suffix}', None)
     return merged
 
 

@@ -9,8 +9,10 @@ from rotation_control.behavior_runner import Runner
 from rotation_control.sim import make_backend
 
 
-def stand_and_check(robot, sim, feet):
+def stand_and_check(robot, sim, feet, solver=None):
     """Stand `robot` for 20 s at 60 Hz in `sim`; assert the checks shared by the stand tests.
+
+    `solver`: the controller's QP solver by name (config/wbc.yaml's when None).
 
     No QP failure, only the `feet` (contact indices) touching and always in the control, the CM
     within 3 % of its start height and 2 % of the robot's height horizontally, still at the end
@@ -19,8 +21,11 @@ def stand_and_check(robot, sim, feet):
     Returns:
         The run log, for a test's own further checks.
     """
-    log = Runner(robot, make_backend(sim, robot, control_dt=1 / 60),
-                 make_behavior('stand', robot, dt=1 / 60, sim=sim)).run(20.0)
+    behavior = make_behavior('stand', robot, dt=1 / 60, sim=sim)
+    if solver is not None:
+        from rotation_control.control.qp_solver import make_solver
+        behavior.controller.solver = make_solver(solver)
+    log = Runner(robot, make_backend(sim, robot, control_dt=1 / 60), behavior).run(20.0)
     assert len(log['t']) == 1200
     others = np.delete(np.linalg.norm(log['contact_forces'], axis=2), feet, axis=1)
     assert others.max() == 0.0

@@ -60,7 +60,11 @@ class ZeroWorkObjective(Objective):
 class RegularizationObjective(Objective):
     """Small weights on a, tau and gamma so the QP is strictly convex.
 
-    The settings are config/wbc.yaml's ``regularization``.
+    The settings are config/wbc.yaml's ``regularization``. The weight on a scales as the
+    zero-work weight does (``normalised_weight_a`` x (m l)^2, or ``weight_a`` as given): both
+    act on accelerations, and with a fixed weight the ratio of the two grows with the robot's
+    size, from 10^9 on RC-1 to 3 x 10^12 on HC-1, where DAQP then needed up to 13 352 active-set
+    changes per solve (median 792) for HC-1's stand instead of 63 (median 36).
     """
 
     name = 'regularization'
@@ -71,6 +75,15 @@ class RegularizationObjective(Objective):
         self.weights = (weight_a, weight_tau, weight_gamma)
         self.weight = self.weights   # the objective's weight: (w_a, w_tau, w_gamma)
         self._w: dict[int, np.ndarray] = {}
+
+    @classmethod
+    def from_config(cls, robot: RobotModel, section: Mapping[str, Any]) -> RegularizationObjective:
+        """The weights of ``regularization``; w_a from ``weight_a`` or ``normalised_weight_a``."""
+        settings = dict(section)
+        if 'normalised_weight_a' in settings:
+            settings['weight_a'] = (float(settings.pop('normalised_weight_a'))
+                                    * (robot.mass * robot.height) ** 2)
+        return cls(**settings)
 
     def terms(self, ctx: ControlContext) -> list[Term]:
         """One diagonal term (a, tau, gamma) = 0 over the contact-independent prefix of x."""
