@@ -61,7 +61,8 @@ daqp:                         # DAQP's settings
 eliminate_torques: true       # solve the QP over (gamma, a, lambda), tau substituted from Eq. 2's
                               #   joint rows (same optimum, about half the solve time); false: the
                               #   full x = (tau, gamma, a, lambda)
-fallback_damping: 0.5         # N·m·s/rad: the safe command when the QP fails
+fallback_damping: {body_damping_fraction: 0.0953838494087116}   # the safe command when the QP fails:
+                              #   tau = -d q_dot, d = f m sqrt(g l^3) [N·m·s/rad] (RC-1: 0.5)
 servo_gains:                  # position loop of servos that close their own loop (not in the
   kp: 0.0                     #   paper; control/servo_targets.py): stiffness [N·m/rad] and
   kd: 0.0                     #   damping [N·m·s/rad] of every joint, published with the

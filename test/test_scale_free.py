@@ -68,6 +68,19 @@ def test_acceleration_regularization_scales_as_the_zero_work_weight(robots):
     assert len(ratios) == 1
 
 
+def test_the_safe_commands_damping_scales_with_the_body(robots):
+    """fallback_damping (and safe_damping's default): RC-1's 0.5 N m s/rad, m sqrt(g l^3) alike."""
+    from rotation_control.control.wbc_controller import fallback_damping
+    from rotation_control.nodes.hardware_parameters import PARAMETERS
+    assert fallback_damping(robots['humanoid']) == pytest.approx(0.5, rel=1e-12)
+    assert WholeBodyController(robots['humanoid']).config['fallback_damping'] == pytest.approx(0.5)
+    ratios = {round(fallback_damping(r) / (r.mass * np.sqrt(9.81 * r.height ** 3)), 12)
+              for r in robots.values()}
+    assert len(ratios) == 1
+    assert fallback_damping(robots['hc1']) > 40 * fallback_damping(robots['humanoid'])
+    assert PARAMETERS['safe_damping'][0] == -1.0   # the hardware interface's default: the robot's
+
+
 def test_touching_without_a_qp_is_the_robots_contact_margin(robots):
     """hold's touch height is each robot's contact margin: RC-1's 5 mm, the same height ratio."""
     from rotation_control.nodes.behavior_steps import BehaviorStep, touch_height

@@ -32,7 +32,6 @@ nodes:
     control_rate: ${control_rate}         # Hz
     stale_ticks: ${stale_ticks}  # ticks a command stays valid before the safe command
     arm_ticks: ${arm_ticks}  # ticks in a row with a command in time before the first is written
-    safe_damping: 0.5        # N·m·s/rad
     realtime_priority: ${realtime_priority}  # SCHED_FIFO for the bus loop (CAP_SYS_NICE or rtprio)
     stats_path: ${stats_path}
     autostart: true

@@ -32,7 +32,6 @@ nodes:                       # parameters of each node, wherever it runs
     lockstep: ${lockstep}
     command_timeout: ${command_timeout}   # s
     stale_ticks: 3           # ticks a free-running command stays valid
-    safe_damping: 0.5        # N·m·s/rad, safe command tau = -d q_dot
     publish_ground_truth: true
     publish_robot_description: ${robot_description}
     stats_path: ${stats_path}

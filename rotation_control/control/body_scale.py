@@ -8,6 +8,8 @@ setting in metres or newtons is given there as a fraction of the robot it is use
     {height_fraction: f}          f l       [m]     l = RobotModel.height (standing size)
     {weight_fraction: f}          f m g     [N]     m = RobotModel.mass, g = |gravity|
     {weight_height_fraction: f}   f m g l   [N m]
+    {body_damping_fraction: f}    f m sqrt(g l^3)   [N m s/rad]   (m l^2 times sqrt(g / l), the
+                                                   rate of a pendulum of the body's size)
 
 A plain number is the setting itself, in its unit: for a robot's own config (its ``controller:``
 section) or a test's override, where one robot is meant. Not in the paper.
@@ -21,6 +23,8 @@ SCALES = {
     'weight_fraction': ('N', lambda robot: robot.mass * float(np.linalg.norm(robot.gravity))),
     'weight_height_fraction': ('N m', lambda robot: (robot.mass * float(np.linalg.norm(robot.gravity))
                                                      * robot.height)),
+    'body_damping_fraction': ('N m s/rad', lambda robot: robot.mass * float(
+        np.sqrt(np.linalg.norm(robot.gravity) * robot.height ** 3))),
 }
 
 

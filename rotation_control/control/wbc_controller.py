@@ -106,9 +106,19 @@ def _scaled_settings(cfg, robot, where='controller config'):
     """
     cfg = dict(cfg)
     cfg['contact_margin'] = scaled(cfg['contact_margin'], robot, f'{where}: contact_margin')
+    cfg['fallback_damping'] = scaled(cfg['fallback_damping'], robot, f'{where}: fallback_damping')
     cfg['supervisor'] = {key: scaled(value, robot, f'{where}: supervisor.{key}')
                          for key, value in cfg['supervisor'].items()}
     return cfg
+
+
+def fallback_damping(robot):
+    """The joint damping d [N m s/rad] of the safe command tau = -d q_dot for `robot`.
+
+    config/wbc.yaml's ``fallback_damping`` with the robot's own config over it, scaled to its body
+    (control/body_scale.py): 0.5 on RC-1. The hardware interface's ``safe_damping`` defaults to it.
+    """
+    return _scaled_settings(load_config(robot=robot), robot)['fallback_damping']
 
 
 @dataclass

@@ -58,6 +58,7 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
         self._validate_all()
         self.group = MutuallyExclusiveCallbackGroup()
         self.robot = self.plant = None
+        self._robot_damping = 0.0   # the robot's fallback_damping, from on_configure
         self.active = self.lockstep = False
         self.loop_error = ''
         self.reading = None
@@ -89,6 +90,8 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
         from rotation_control.nodes.plants import make_plant
         try:
             self.robot = RobotModel.load(self.p('robot'))
+            from rotation_control.control.wbc_controller import fallback_damping
+            self._robot_damping = fallback_damping(self.robot)
             self.dt = 1.0 / self.p('control_rate')
             self.plant = self._make_plant(make_plant)
             if self.plant.simulated:
@@ -227,6 +230,11 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
         self._release()
         return TransitionCallbackReturn.SUCCESS
 
+    def safe_damping(self):
+        """d [N m s/rad] of the safe command: the parameter, or the robot's when it is -1."""
+        damping = self.p('safe_damping')
+        return self._robot_damping if damping < 0 else damping
+
     def close(self):
         """Process exit: stop, write statistics, release (idempotent)."""
         self._stop()
@@ -245,7 +253,7 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
                 self.destroy_timer(timer)
         self._timeout_timer = self._diag_timer = self._start_timer = None
         if self.plant is not None and not self.plant.simulated and self.reading is not None:
-            self.plant.tick(safe_torque(self.reading.v, self.p('safe_damping'),
+            self.plant.tick(safe_torque(self.reading.v, self.safe_damping(),
                                         self.robot.effort_limit))
 
     def _release(self):
@@ -302,7 +310,7 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
         self._step(self._safe(), 'safe')
 
     def _safe(self):
-        return safe_torque(self.reading.v, self.p('safe_damping'), self.robot.effort_limit)
+        return safe_torque(self.reading.v, self.safe_damping(), self.robot.effort_limit)
 
     def _note_source(self, source, stale_ticks):
         if source == self.source:
@@ -314,7 +322,7 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
             self.get_logger().warning(
                 f't = {self.reading.stamp_ns * 1e-9:.4f} s: no valid command for this tick '
                 f'(after {stale_ticks} tick(s) without one); applying the safe command '
-                f"(joint damping {self.p('safe_damping')} N m s/rad)")
+                f"(joint damping {self.safe_damping():g} N m s/rad)")
         elif previous == 'safe':
             self.counts['resumes'] += 1
             self.get_logger().info(f't = {self.reading.stamp_ns * 1e-9:.4f} s: commands are back; '

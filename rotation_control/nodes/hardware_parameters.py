@@ -17,7 +17,8 @@ PARAMETERS = {  # name: (default, description with units)
                      'the one before) before the first is written'),
     'write_at': (0.8, 'servo bus: a tick waits for the command computed from its reading until '
                       'this fraction of its period, then writes the newest valid one'),
-    'safe_damping': (0.5, 'safe command tau = -d q_dot, d [N m s/rad]'),
+    'safe_damping': (-1.0, 'safe command tau = -d q_dot, d [N m s/rad]; -1: the robot\'s '
+                     'fallback_damping (config/wbc.yaml, scaled to its body: 0.5 on RC-1)'),
     'publish_ground_truth': (True, 'simulation: publish /ground_truth/odom and contacts'),
     'publish_robot_description': (True, "latch the URDF on /robot_description (off where a "
                                   "robot_state_publisher of one's own does)"),
@@ -65,8 +66,9 @@ def check_parameter(name, value):
             PerturbationSpec.parse(value)
         except RotationControlError as exc:
             return str(exc)
-    if name == 'safe_damping' and value < 0:
-        return f'safe_damping must be >= 0 N m s/rad, got {value}'
+    if name == 'safe_damping' and value < 0 and value != -1:
+        return (f"safe_damping must be >= 0 N m s/rad, or -1 for the robot's fallback_damping, "
+                f'got {value}')
     if name == 'start_timeout' and not value > 0:
         return f'start_timeout must be > 0 s, got {value}'
     return ''
