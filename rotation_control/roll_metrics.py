@@ -104,7 +104,7 @@ def _longest_run(mask, t):
 
 
 def roll_checks(log, robot, n_cycles=5, axis=1, advance_tolerance=0.10, max_out_of_plane_deg=10.0,
-                max_head_load=0.10, back_contacts=None, back_force=1.0, stall_ratio=0.25,
+                max_head_load=0.10, back_contacts=None, back_load=0.026, stall_ratio=0.25,
                 max_stall_s=0.3, tumble_ratio=2.5, joint_tolerance=0.01, omega_target=None):
     """The forward roll's acceptance checks (issue 17, nominal), each named, with its figure.
 
@@ -117,7 +117,8 @@ def roll_checks(log, robot, n_cycles=5, axis=1, advance_tolerance=0.10, max_out_
         max_out_of_plane_deg: out-of-plane excursion bound [deg] (strict).
         max_head_load: largest head contact force [body weights].
         back_contacts: contact names on the back, shoulders or pelvis; each cycle needs one of
-            them carrying more than `back_force` [N]; None leaves this check out.
+            them carrying more than `back_load` [body weights] (0.026: RC-1's 1 N); None leaves this
+            check out.
         stall_ratio, max_stall_s: after the first push-off, omega about the axis may be below
             ``stall_ratio`` x target only in stretches of at most `max_stall_s` [s].
         tumble_ratio: omega about the axis stays <= ``tumble_ratio`` x target.
@@ -153,9 +154,10 @@ def roll_checks(log, robot, n_cycles=5, axis=1, advance_tolerance=0.10, max_out_
     pushes = push_off_times(log, robot)
     if back_contacts is not None:
         index = [robot.contact_index(name) for name in back_contacts]
+        weight = robot.mass * float(np.linalg.norm(robot.gravity))
         force = np.linalg.norm(np.asarray(log['contact_forces'])[:, index], axis=2).max(axis=1)
         missing = sum(1 for a, b in zip(pushes[:-1], pushes[1:])
-                      if not np.any(force[(t >= a) & (t < b)] > back_force))
+                      if not np.any(force[(t >= a) & (t < b)] > back_load * weight))
         check('back_contact', missing, 0, missing == 0 and len(pushes) >= 2)
     if target is not None and len(pushes):
         after = t >= pushes[0]

@@ -81,6 +81,15 @@ def test_the_safe_commands_damping_scales_with_the_body(robots):
     assert PARAMETERS['safe_damping'][0] == -1.0   # the hardware interface's default: the robot's
 
 
+def test_estimator_margins_are_fractions_of_the_height(robots):
+    """The flat-foot estimator's support hysteresis: about RC-1's 2 mm, the same ratio everywhere."""
+    from rotation_control.estimation.flat_foot_estimator import FlatFootEstimator
+    assert FlatFootEstimator(robots['humanoid']).switch_margin == pytest.approx(0.002, rel=0.01)
+    ratios = {round(FlatFootEstimator(r).switch_margin / r.height, 12)
+              for r in robots.values()}
+    assert len(ratios) == 1
+
+
 def test_touching_without_a_qp_is_the_robots_contact_margin(robots):
     """hold's touch height is each robot's contact margin: RC-1's 5 mm, the same height ratio."""
     from rotation_control.nodes.behavior_steps import BehaviorStep, touch_height

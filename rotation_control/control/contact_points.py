@@ -128,7 +128,7 @@ class ContactPointFinder:
         self.tree = JointTree.from_model(robot.model)
         self._allowed = np.zeros(len(robot.contacts), dtype=bool)
 
-    def find(self, q, data, candidates, margin=0.005):
+    def find(self, q, data, candidates, margin):
         """Points of `candidates` (geometry indices) within `margin` [m] of the ground z = 0.
 
         Joint placements come from q (compiled forward kinematics); the Jacobians from the
@@ -144,6 +144,6 @@ class ContactPointFinder:
         return ContactPoints(self.owner[near], positions, _ground_frames(near.size), jacobians)
 
 
-def find_contact_points(robot, q, data, candidates, margin=0.005):
+def find_contact_points(robot, q, data, candidates, margin):
     """Points of `candidates` within `margin` of the ground (see :class:`ContactPointFinder`)."""
     return ContactPointFinder(robot).find(q, data, candidates, margin)

@@ -41,18 +41,23 @@ def _rot_z(angle):
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
+SWITCH_MARGIN = 0.0035   # of the robot's height (RC-1: 2 mm)
+
+
 class FlatFootEstimator:
     """Base pose and twist of `robot` from joint angles and rates, no IMU.
 
     Args:
         robot: the robot model; ``robot.feet`` names the foot contact boxes.
-        switch_margin: hysteresis of the support foot's choice [m].
+        switch_margin: hysteresis of the support foot's choice [m] (default: SWITCH_MARGIN of
+            the robot's height, 2 mm on RC-1).
         check_period: updates between checks of :attr:`penetration`.
     """
 
-    def __init__(self, robot, switch_margin=0.002, check_period=10):
+    def __init__(self, robot, switch_margin=None, check_period=10):
         self.robot = robot
-        self.switch_margin = float(switch_margin)
+        self.switch_margin = (SWITCH_MARGIN * robot.height if switch_margin is None
+                              else float(switch_margin))
         self.check_period = int(check_period)
         self._updates = 0
         self.feet = [robot.contacts[robot.contact_index(robot.feet[side])]

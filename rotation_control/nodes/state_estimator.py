@@ -41,7 +41,8 @@ PARAMETERS = {
     'base_frame': ('base_link', 'floating-base frame id'),
     'publish_tf': (True, 'publish odom -> base_link and the links on /tf (needs tf2_msgs)'),
 }
-PENETRATION_WARNING = 0.02  # m below the ground: the flat-foot assumption does not hold
+PENETRATION_WARNING = 0.035  # of the robot's height below the ground (RC-1: 2 cm): the flat-foot
+#                              assumption does not hold
 SOURCES = {'truth': ('joints', 'truth'), 'imu': ('joints', 'imu'), 'flat_foot': ('joints',)}
 DESCRIPTIONS = {'truth': 'the simulator (ground truth)', 'imu': 'the IMU and leg kinematics',
                 'flat_foot': 'leg kinematics alone, the lowest foot flat on the ground (no IMU)'}
@@ -132,7 +133,7 @@ class StateEstimator(Node):
         from rotation_control.sim.backend_interface import SimState
         if 'imu' not in msgs:
             q, v = self.estimator.update(ns, qj, vj)
-            if self.estimator.penetration > PENETRATION_WARNING:
+            if self.estimator.penetration > PENETRATION_WARNING * self.robot.height:
                 self.get_logger().warning(
                     f'flat-foot assumption violated: the estimated pose puts the robot '
                     f'{self.estimator.penetration * 1e3:.0f} mm below the ground',
