@@ -104,7 +104,7 @@ def _longest_run(mask, t):
 
 
 def roll_checks(log, robot, n_cycles=5, axis=1, advance_tolerance=0.10, max_out_of_plane_deg=10.0,
-                max_head_load=0.10, back_contacts=None, back_load=0.026, stall_ratio=0.25,
+                max_head_load=0.10, back_contacts=None, back_load=0.02600428550625143, stall_ratio=0.25,
                 max_stall_s=0.3, tumble_ratio=2.5, joint_tolerance=0.01, omega_target=None):
     """The forward roll's acceptance checks (issue 17, nominal), each named, with its figure.
 

@@ -84,7 +84,7 @@ def test_the_safe_commands_damping_scales_with_the_body(robots):
 def test_estimator_margins_are_fractions_of_the_height(robots):
     """The flat-foot estimator's support hysteresis: about RC-1's 2 mm, the same ratio everywhere."""
     from rotation_control.estimation.flat_foot_estimator import FlatFootEstimator
-    assert FlatFootEstimator(robots['humanoid']).switch_margin == pytest.approx(0.002, rel=0.01)
+    assert FlatFootEstimator(robots['humanoid']).switch_margin == pytest.approx(0.002, rel=1e-12)
     ratios = {round(FlatFootEstimator(robots[n]).switch_margin / robots[n].height, 12)
               for n in ('humanoid', 'hc1')}   # (Talos's mesh soles: no flat-foot estimator)
     assert len(ratios) == 1

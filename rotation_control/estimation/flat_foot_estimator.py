@@ -41,7 +41,7 @@ def _rot_z(angle):
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
-SWITCH_MARGIN = 0.0035   # of the robot's height (RC-1: 2 mm)
+SWITCH_MARGIN = 0.003527336860670194   # of the robot's height (RC-1: 2 mm)
 
 
 class FlatFootEstimator:

@@ -41,8 +41,8 @@ PARAMETERS = {
     'base_frame': ('base_link', 'floating-base frame id'),
     'publish_tf': (True, 'publish odom -> base_link and the links on /tf (needs tf2_msgs)'),
 }
-PENETRATION_WARNING = 0.035  # of the robot's height below the ground (RC-1: 2 cm): the flat-foot
-#                              assumption does not hold
+PENETRATION_WARNING = 0.03527336860670194  # of the robot's height below the ground (RC-1: 2 cm):
+#                                            the flat-foot assumption does not hold
 SOURCES = {'truth': ('joints', 'truth'), 'imu': ('joints', 'imu'), 'flat_foot': ('joints',)}
 DESCRIPTIONS = {'truth': 'the simulator (ground truth)', 'imu': 'the IMU and leg kinematics',
                 'flat_foot': 'leg kinematics alone, the lowest foot flat on the ground (no IMU)'}
