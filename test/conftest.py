@@ -26,6 +26,23 @@ def robot():
     return RobotModel.load()
 
 
+@pytest.fixture(scope='module')
+def roll_qps(robot):
+    """(problem, pass-2 solution, output) of every tick of 1.5 s of forward roll in MuJoCo."""
+    from rotation_control.behavior_runner import Runner
+    from rotation_control.behaviors import make_behavior
+    from rotation_control.sim import make_backend
+    behavior = make_behavior('forward_roll', robot)
+    runner = Runner(robot, make_backend('mujoco', robot), behavior)
+    runner.reset()
+    qps = []
+    for _ in range(90):
+        runner.tick()
+        out = behavior.last
+        qps.append((out.problem, out.solutions[-1], out))
+    return qps
+
+
 TINY_URDF = """<?xml version="1.0"?>
 <robot name="tiny">
   <link name="trunk">

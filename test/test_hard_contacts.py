@@ -12,25 +12,16 @@ import numpy as np
 import pytest
 
 from rotation_control.behaviors import make_behavior
-from rotation_control.behavior_runner import Runner
 from rotation_control.control.torque_elimination import eliminate_torques
 from rotation_control.control.wbc_controller import WholeBodyController
 from rotation_control.control.wbc_problem import build_problem
 from rotation_control.indices import centroidal_state
-from rotation_control.sim import make_backend
 
 
 @pytest.fixture(scope='module')
-def roll_ticks(robot):
-    """The pass-2 QP of each of 1.5 s of forward roll ticks (the weighted condition, as shipped)."""
-    behavior = make_behavior('forward_roll', robot)
-    runner = Runner(robot, make_backend('mujoco', robot), behavior)
-    runner.reset()
-    out = []
-    for _ in range(90):
-        runner.tick()
-        if behavior.last.ok and behavior.last.qp.context.points.count:
-            out.append(behavior.last.qp)
+def roll_ticks(roll_qps):
+    """The pass-2 QPs with contact points of 1.5 s of forward roll (weighted condition, as shipped)."""
+    out = [o.qp for _, _, o in roll_qps if o.ok and o.qp.context.points.count]
     assert len(out) > 60
     return out
 

@@ -20,20 +20,6 @@ from rotation_control.sim import make_backend
 TOLERANCE = {'dynamics': 1e-6, 'inequalities': 1e-6, 'bounds': 1e-6}  # N, N m; N; bounds' units
 
 
-@pytest.fixture(scope='module')
-def roll_qps(robot):
-    """(problem, pass-2 solution, output) of every tick of 1.5 s of forward roll in MuJoCo."""
-    behavior = make_behavior('forward_roll', robot)
-    runner = Runner(robot, make_backend('mujoco', robot), behavior)
-    runner.reset()
-    qps = []
-    for _ in range(90):
-        runner.tick()
-        out = behavior.last
-        qps.append((out.problem, out.solutions[-1], out))
-    return qps
-
-
 def test_roll_qps_satisfy_their_constraints(roll_qps):
     """Dynamics (Eq. 2), friction pyramid and bounds hold at every solution of a recorded roll."""
     worst = {key: 0.0 for key in TOLERANCE}
