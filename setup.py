@@ -47,6 +47,7 @@ TEST = [
     'pydocstyle>=6.3',        # test/test_flake8.py and test/test_pep257.py
     'mypy>=1.10',             # type hints of the public core API; test/test_mypy.py
     'types-PyYAML>=6',        # ... with yaml's stubs
+    'websockets>=12',         # the Foxglove WebSocket client of the live-view tests
 ]
 # Third-party robot descriptions the example robot configs (config/robots/) load.
 ROBOTS = ['example-robot-data>=4.1']

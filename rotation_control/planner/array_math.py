@@ -28,7 +28,15 @@ class NumpyBackend:
     sin: Callable[[Array], Array] = staticmethod(np.sin)
     cos: Callable[[Array], Array] = staticmethod(np.cos)
     sqrt: Callable[[Array], Array] = staticmethod(np.sqrt)
-    where: Callable[[Array, Array, Array], Array] = staticmethod(np.where)
+
+    @staticmethod
+    def where(condition: Array, a: Array, b: Array) -> Array:
+        """Elementwise `a` where `condition`, else `b`.
+
+        A function rather than numpy's overloaded ``np.where``, whose stubs differ between numpy
+        releases (mypy refused the assignment with numpy 2.3's).
+        """
+        return np.where(condition, a, b)
 
     @staticmethod
     def stack(rows: Sequence[Array]) -> np.ndarray:
