@@ -70,7 +70,10 @@ def test_acceleration_regularization_scales_as_the_zero_work_weight(robots):
 
 def test_the_safe_commands_damping_scales_with_the_body(robots):
     """fallback_damping (and safe_damping's default): RC-1's 0.5 N m s/rad, m sqrt(g l^3) alike."""
-    from rotation_control.control.wbc_controller import fallback_damping
+    from rotation_control.control.wbc_controller import robot_settings
+
+    def fallback_damping(robot):
+        return robot_settings(robot)['fallback_damping']
     from rotation_control.nodes.hardware_parameters import PARAMETERS
     assert fallback_damping(robots['humanoid']) == pytest.approx(0.5, rel=1e-12)
     assert WholeBodyController(robots['humanoid']).config['fallback_damping'] == pytest.approx(0.5)

@@ -19,9 +19,9 @@ from support.graph import next_domain, ros_env
 HANG = 'import ctypes; ctypes.PyDLL(None).sleep(600)'   # a native call holding the GIL
 
 
-def _python(code, env=None):
+def _python(code):
     return subprocess.run([sys.executable, '-c', textwrap.dedent(code)], capture_output=True,
-                          text=True, timeout=60, env=env)
+                          text=True, timeout=60, env=ros_env(next_domain()))
 
 
 @pytest.mark.parametrize('code', [0, 3])

@@ -112,13 +112,15 @@ def _scaled_settings(cfg, robot, where='controller config'):
     return cfg
 
 
-def fallback_damping(robot):
-    """The joint damping d [N m s/rad] of the safe command tau = -d q_dot for `robot`.
+def robot_settings(robot):
+    """config/wbc.yaml with `robot`'s own config over it, its scaled settings in units for it.
 
-    config/wbc.yaml's ``fallback_damping`` with the robot's own config over it, scaled to its body
-    (control/body_scale.py): 0.5 on RC-1. The hardware interface's ``safe_damping`` defaults to it.
+    The contact margin [m], the supervisor's thresholds [N], [N m] and ``fallback_damping``
+    [N m s/rad] (0.5 on RC-1), from their fractions of the body (control/body_scale.py): what
+    the nodes without a controller of their own (the hardware interface's safe command, hold's
+    touch height) take as the robot's.
     """
-    return _scaled_settings(load_config(robot=robot), robot)['fallback_damping']
+    return _scaled_settings(load_config(robot=robot), robot)
 
 
 @dataclass

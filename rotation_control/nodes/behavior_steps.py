@@ -27,9 +27,8 @@ def touch_height(robot):
     The controller config's ``contact_margin`` for `robot` (config/wbc.yaml, a fraction of its
     height): what the QP offers as candidate points, so both mean the same; 5 mm on RC-1.
     """
-    from rotation_control.control.body_scale import scaled
-    from rotation_control.control.wbc_controller import load_config
-    return float(scaled(load_config(robot=robot)['contact_margin'], robot, 'contact_margin'))
+    from rotation_control.control.wbc_controller import robot_settings
+    return float(robot_settings(robot)['contact_margin'])
 
 
 def excursion_from(vector, quat_xyzw):
@@ -42,8 +41,8 @@ class BehaviorStep:
 
     Args:
         behavior: a behavior of :mod:`rotation_control.behaviors`.
-        touch_height: ``hold``-like behaviors: geometry whose lowest point is below this height
-            above the ground counts as touching [m] (default: :func:`touch_height` of the robot).
+        touch: ``hold``-like behaviors: geometry whose lowest point is below this height above
+            the ground counts as touching [m] (default: :func:`touch_height` of the robot).
     """
 
     def __init__(self, behavior, touch=None):

@@ -90,8 +90,8 @@ class HardwareInterface(FreeRunningLoop, HardwareReporting, LifecycleNode):
         from rotation_control.nodes.plants import make_plant
         try:
             self.robot = RobotModel.load(self.p('robot'))
-            from rotation_control.control.wbc_controller import fallback_damping
-            self._robot_damping = fallback_damping(self.robot)
+            from rotation_control.control.wbc_controller import robot_settings
+            self._robot_damping = robot_settings(self.robot)['fallback_damping']
             self.dt = 1.0 / self.p('control_rate')
             self.plant = self._make_plant(make_plant)
             if self.plant.simulated:
